@@ -133,9 +133,22 @@ fn run_reports_final_state_as_json_and_writes_csv_atomically() {
         .as_f64()
         .unwrap();
     assert_eq!(v["outputs"]["spring1.twist_rad"].as_f64().unwrap(), twist);
-    // CSV: header, one row per millisecond plus t = 0, complete, no temporary left
-    assert_eq!(files_in(&dir), vec!["time_history.csv".to_string()]);
-    let csv = std::fs::read_to_string(dir.join("time_history.csv")).unwrap();
+    // CSV: header, one row per millisecond plus t = 0, complete; one SVG and one PNG chart
+    // per channel; no temporary left
+    let mut expected = vec!["torsional_chain_time_history.csv".to_string()];
+    for ch in [
+        "disk1_speed_rad_s",
+        "disk10_speed_rad_s",
+        "spring1_twist_rad",
+    ] {
+        expected.push(format!("{ch}.png"));
+        expected.push(format!("{ch}.svg"));
+    }
+    expected.sort();
+    assert_eq!(files_in(&dir), expected);
+    let svg = std::fs::read_to_string(dir.join("disk10_speed_rad_s.svg")).unwrap();
+    assert!(svg.contains("time (s)") && svg.contains("torsional_chain"));
+    let csv = std::fs::read_to_string(dir.join("torsional_chain_time_history.csv")).unwrap();
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
@@ -209,7 +222,9 @@ fn an_interrupted_run_leaves_the_previous_complete_file() {
     let dir = tmp("interrupt");
     let o = run(&["run", "torsional_chain", "--out", dir.to_str().unwrap()]);
     assert!(o.status.success());
-    let before = std::fs::read(dir.join("time_history.csv")).unwrap();
+    let csv = "torsional_chain_time_history.csv";
+    let before_files = files_in(&dir);
+    let before = std::fs::read(dir.join(csv)).unwrap();
     // a run long enough to be killed while integrating
     let mut child = bin()
         .args([
@@ -231,7 +246,7 @@ fn an_interrupted_run_leaves_the_previous_complete_file() {
     );
     child.kill().unwrap();
     child.wait().unwrap();
-    assert_eq!(files_in(&dir), vec!["time_history.csv".to_string()]);
-    assert_eq!(std::fs::read(dir.join("time_history.csv")).unwrap(), before);
+    assert_eq!(files_in(&dir), before_files);
+    assert_eq!(std::fs::read(dir.join(csv)).unwrap(), before);
     std::fs::remove_dir_all(&dir).unwrap();
 }

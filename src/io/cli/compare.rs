@@ -5,9 +5,8 @@
 //! misalignments against their limits, case motion and isolator loads, by the direct steady
 //! state and by time integration (settle, then average, as the paper), with differences.
 
-use super::transient::{csv, integrate};
+use super::transient::integrate;
 use super::{CliError, print_json};
-use crate::io::atomic::write_atomic;
 use crate::io::report::SteadyStateReport;
 use crate::io::scenario::Scenario;
 use serde::Serialize;
@@ -27,7 +26,8 @@ pub struct CompareArgs {
     /// Skip the time integrations (direct steady states only).
     #[arg(long)]
     pub no_transient: bool,
-    /// Write the time histories (CSV) of both runs into this directory.
+    /// Write the time histories of both runs into this directory: CSV per scenario, and an
+    /// SVG and PNG chart per output channel with both scenarios on it.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
 }
@@ -56,12 +56,25 @@ fn row(quantity: String, unit: &'static str, a: f64, b: f64) -> Row {
         a,
         b,
         difference: b - a,
-        difference_percent: if a != 0.0 {
-            100.0 * (b - a) / a.abs()
-        } else {
-            f64::NAN
-        },
+        difference_percent: percent(a, b),
     }
+}
+
+/// `(b - a) / |a|` in percent, or NaN where it means nothing: when `a` is below a
+/// hundredth of `|b|` (e.g. the motion of a case fixed to ground, which is round-off),
+/// a percentage only restates the ratio of a small number to a tiny one.
+fn percent(a: f64, b: f64) -> f64 {
+    if a != 0.0 && a.abs() >= 0.01 * b.abs() {
+        100.0 * (b - a) / a.abs()
+    } else {
+        f64::NAN
+    }
+}
+
+/// A value at round-off level against the row's scale prints as 0 (a fixed case moves
+/// 1e-29 m); the unrounded value stays in `--json`.
+fn shown(v: f64, scale: f64) -> f64 {
+    if v.abs() <= 1e-14 * scale { 0.0 } else { v }
 }
 
 /// The compared rows: the Fig. 9 quantities first, then every common bearing, mesh,
@@ -167,6 +180,8 @@ fn table(title: &str, names: (&str, &str), rows: &[Row]) -> String {
         "quantity", "unit", names.0, names.1, "difference", "%"
     );
     for r in rows {
+        let scale = r.a.abs().max(r.b.abs());
+        let (va, vb) = (shown(r.a, scale), shown(r.b, scale));
         let pct = if r.difference_percent.is_finite() {
             format!("{:>9.3}", r.difference_percent)
         } else {
@@ -174,21 +189,104 @@ fn table(title: &str, names: (&str, &str), rows: &[Row]) -> String {
         };
         s += &format!(
             "  {:<34} {:>6} {:>16.6e} {:>16.6e} {:>14.4e} {pct}\n",
-            r.quantity, r.unit, r.a, r.b, r.difference
+            r.quantity,
+            r.unit,
+            va,
+            vb,
+            shown(r.difference, scale)
         );
     }
     s
 }
 
-fn limits_text(name: &str, r: &SteadyStateReport) -> String {
+/// Misalignment of every coupling joint against its allowed range (seed 002 Table 2),
+/// with pass/fail for both scenarios.
+fn limits_text(
+    names: (&str, &str),
+    sa: &Scenario,
+    a: &SteadyStateReport,
+    b: &SteadyStateReport,
+) -> String {
     let mut s = String::new();
-    for c in &r.couplings {
-        let v = match c.within_limits {
+    for ca in &a.couplings {
+        let Some(cb) = b.couplings.iter().find(|c| c.name == ca.name) else {
+            continue;
+        };
+        let limits = sa
+            .spec
+            .coupling_joints
+            .iter()
+            .find(|c| c.name == ca.name)
+            .and_then(|c| c.limits.clone());
+        s += &format!(
+            "  coupling joint {:<6} {:>10} {:>14} {:>14}   allowed\n",
+            ca.name, "", names.0, names.1
+        );
+        let (p, q) = (&ca.misalignment, &cb.misalignment);
+        let rows: [(&str, &str, f64, f64, Option<(f64, f64)>); 5] = [
+            (
+                "dx",
+                "m",
+                p.dx_m,
+                q.dx_m,
+                limits.as_ref().map(|l| (l.dx_min, l.dx_max)),
+            ),
+            (
+                "dy",
+                "m",
+                p.dy_m,
+                q.dy_m,
+                limits.as_ref().map(|l| (-l.dy, l.dy)),
+            ),
+            (
+                "dz",
+                "m",
+                p.dz_m,
+                q.dz_m,
+                limits.as_ref().map(|l| (-l.dz, l.dz)),
+            ),
+            (
+                "theta_y",
+                "rad",
+                p.theta_y_rad,
+                q.theta_y_rad,
+                limits.as_ref().map(|l| (-l.theta_y, l.theta_y)),
+            ),
+            (
+                "theta_z",
+                "rad",
+                p.theta_z_rad,
+                q.theta_z_rad,
+                limits.as_ref().map(|l| (-l.theta_z, l.theta_z)),
+            ),
+        ];
+        for (what, unit, u, v, range) in rows {
+            let mark = |x: f64| match range {
+                Some((lo, hi)) if x < lo || x > hi => "FAIL",
+                Some(_) => "pass",
+                None => "",
+            };
+            let allowed = range
+                .map(|(lo, hi)| format!("[{lo:.4e}, {hi:.4e}]"))
+                .unwrap_or_else(|| "no limits given".into());
+            s += &format!(
+                "    {what:<8} {unit:>4} {u:>14.4e} {:<4} {v:>14.4e} {:<4} {allowed}\n",
+                mark(u),
+                mark(v)
+            );
+        }
+        let verdict = |c: &crate::io::report::CouplingReport| match c.within_limits {
             Some(true) => "within limits",
             Some(false) => "OUTSIDE LIMITS",
             None => "no limits given",
         };
-        s += &format!("  {name}: coupling {} {v}\n", c.name);
+        s += &format!(
+            "    {}: {}; {}: {}\n",
+            names.0,
+            verdict(ca),
+            names.1,
+            verdict(cb)
+        );
     }
     s
 }
@@ -213,15 +311,13 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
         let tb = integrate(&sb, &mb, sb.spec.analysis.end_time, a.json)?;
         steps = ta.stats.steps + tb.stats.steps;
         if let Some(dir) = &a.out {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| CliError::Output(format!("cannot create {}: {e}", dir.display())))?;
-            for (name, t) in [(&sa.spec.name, &ta), (&sb.spec.name, &tb)] {
-                let path = dir.join(format!("{name}_time_history.csv"));
-                write_atomic(&path, csv(&t.recorder).as_bytes()).map_err(|e| {
-                    CliError::Output(format!("cannot write {}: {e}", path.display()))
-                })?;
-                files.push(path.display().to_string());
-            }
+            files = super::transient::write_histories(
+                dir,
+                &[
+                    (sa.spec.name.as_str(), &ta.recorder),
+                    (sb.spec.name.as_str(), &tb.recorder),
+                ],
+            )?;
         }
         transient = Some((ta, tb));
     }
@@ -238,6 +334,8 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
             "convergence": {"iterations": r.iterations, "residual_force_n": r.residual_force, "wall_s": w},
             "transient": t.map(|t| json!({
                 "settled_at_s": t.settled_at,
+                "fixed_schedule": t.fixed_schedule,
+                "speed_drift": t.speed_drift.as_ref().map(|(b, d)| json!({"body": b, "relative": d})),
                 "steady_state": t.averaged,
                 "timing": {"wall_s": t.wall_s, "steps": t.stats.steps},
             })),
@@ -278,10 +376,10 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
             &direct
         )
     );
-    print!("{}", limits_text(names.0, &da));
-    print!("{}", limits_text(names.1, &db));
+    println!("\ncoupling-joint misalignment against the allowed range (seed 002 Table 2):");
+    print!("{}", limits_text(names, &sa, &da, &db));
     if !db.isolators.is_empty() {
-        println!("isolator loads in {} (force on the case, N):", names.1);
+        println!("\nisolator loads in {} (force on the case, N):", names.1);
         for i in &db.isolators {
             println!(
                 "  {:<10} {:>14.2} {:>14.2} {:>14.2}   |F| {:>14.2}",
@@ -291,28 +389,42 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
     }
     if let (Some((ta, tb)), Some(tr)) = (&transient, &trows) {
         println!();
-        let when = |t: &super::transient::TransientOutcome| {
-            t.settled_at
-                .map(|s| format!("{s:.2} s"))
-                .unwrap_or_else(|| "-".into())
+        let an = &sa.spec.analysis;
+        let schedule = if ta.fixed_schedule {
+            format!(
+                "the paper's schedule: settle {:.2} s, then average {:.2} s",
+                an.settle_window.unwrap_or(0.0),
+                an.average_window.unwrap_or(0.0)
+            )
+        } else {
+            let when = |t: &super::transient::TransientOutcome| {
+                t.settled_at
+                    .map(|s| format!("{s:.2} s"))
+                    .unwrap_or_else(|| "not settled".into())
+            };
+            format!("stationary at {} and {}, then averaged", when(ta), when(tb))
         };
         print!(
             "{}",
             table(
                 &format!(
-                    "time integration (settled at {} and {}, then averaged; {:.1} and {:.1} s wall):",
-                    when(ta),
-                    when(tb),
-                    ta.wall_s,
-                    tb.wall_s
+                    "time integration ({schedule}; {:.1} and {:.1} s wall; Fig. 9 quantities and GB1, GB2, all in --json):",
+                    ta.wall_s, tb.wall_s
                 ),
                 names,
-                &tr[..tr.len().min(12)]
+                &tr[..tr.len().min(9)]
             )
         );
+        for (n, t) in [(names.0, ta), (names.1, tb)] {
+            if let Some((body, d)) = &t.speed_drift {
+                println!(
+                    "  {n}: largest speed drift across the averaging window (second half vs first): {d:.2e} ({body})"
+                );
+            }
+        }
         // how far the averaged run is from the direct steady state
         println!("time-integrated vs direct steady state (relative difference):");
-        for (d, t) in direct.iter().zip(tr.iter()).take(12) {
+        for (d, t) in direct.iter().zip(tr.iter()).take(9) {
             let rel = |x: f64, y: f64| {
                 if x != 0.0 {
                     (y - x) / x.abs()

@@ -4,7 +4,6 @@
 //! outputs, optionally writes the sampled outputs as CSV (atomically).
 
 use super::{CliError, print_json};
-use crate::io::atomic::write_atomic;
 use crate::io::scenario::Scenario;
 use crate::model::ElementId;
 use crate::model::Model;
@@ -59,6 +58,26 @@ fn final_state(model: &Model, state: &State) -> Value {
     })
 }
 
+/// Every element's outputs at `state`, by element name.
+fn element_outputs(model: &Model, state: &State) -> Value {
+    let mut all = Map::new();
+    for (i, e) in model.elements().iter().enumerate() {
+        if e.kind() == "body" {
+            continue;
+        }
+        let outs = model.element_outputs(ElementId(i), state);
+        if outs.is_empty() {
+            continue;
+        }
+        let mut m = Map::new();
+        for o in outs {
+            m.insert(o.name, json!(o.value));
+        }
+        all.insert(e.name().to_string(), Value::Object(m));
+    }
+    Value::Object(all)
+}
+
 /// Run `run`.
 pub fn execute(a: &RunArgs) -> Result<(), CliError> {
     let sc = Scenario::open(&a.scenario)?;
@@ -75,12 +94,7 @@ pub fn execute(a: &RunArgs) -> Result<(), CliError> {
     let wall = out.wall_s;
     let mut files = Vec::new();
     if let Some(dir) = &a.out {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| CliError::Output(format!("cannot create {}: {e}", dir.display())))?;
-        let path = dir.join("time_history.csv");
-        write_atomic(&path, super::transient::csv(rec).as_bytes())
-            .map_err(|e| CliError::Output(format!("cannot write {}: {e}", path.display())))?;
-        files.push(path.display().to_string());
+        files = super::transient::write_histories(dir, &[(sc.spec.name.as_str(), rec)])?;
     }
     let mut outputs = Map::new();
     let mut averages = Map::new();
@@ -104,6 +118,9 @@ pub fn execute(a: &RunArgs) -> Result<(), CliError> {
         "analysis": {"step_s": an.step, "rho_inf": an.rho_inf, "end_time_s": end, "output_interval_s": an.output_interval, "average_window_s": an.average_window},
         "final_state": final_state(&model, state),
         "settled_at_s": out.settled_at,
+        "fixed_schedule": out.fixed_schedule,
+        "speed_drift": out.speed_drift.as_ref().map(|(b, d)| json!({"body": b, "relative": d})),
+        "element_outputs": element_outputs(&model, state),
         "steady_state": out.averaged,
         "outputs": outputs,
         "averages": averages,
@@ -142,20 +159,32 @@ pub fn execute(a: &RunArgs) -> Result<(), CliError> {
             println!("  {name:<40} {}", v);
         }
     }
-    println!("element outputs at t = {} s:", state.t);
-    for (i, e) in model.elements().iter().enumerate() {
-        if e.kind() == "body" {
-            continue;
+    match (&out.averaged, out.settled_at) {
+        (Some(avg), Some(ts)) => {
+            let how = if out.fixed_schedule {
+                format!("settle time {ts:.2} s (fixed schedule)")
+            } else {
+                format!("stationary at {ts:.2} s")
+            };
+            println!(
+                "\nsteady state averaged over {} s after the {how}:",
+                an.average_window.unwrap_or(0.0)
+            );
+            print!("{}", avg.table());
+            if let Some((body, d)) = &out.speed_drift {
+                println!(
+                    "largest speed drift across the averaging window (second half vs first): {d:.2e} ({body})"
+                );
+            }
         }
-        let outs = model.element_outputs(ElementId(i), &state);
-        if outs.is_empty() {
-            continue;
+        _ => {
+            if an.settle_window.is_some() {
+                println!("\nnot settled by t = {} s; the state at the end:", state.t);
+            } else {
+                println!("\nstate at t = {} s:", state.t);
+            }
+            print!("{}", out.last.table());
         }
-        let list: Vec<String> = outs
-            .iter()
-            .map(|o| format!("{} = {:.6e}", o.name, o.value))
-            .collect();
-        println!("  {} {}: {}", e.kind(), e.name(), list.join(", "));
     }
     for f in &files {
         println!("wrote {f}");

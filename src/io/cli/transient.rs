@@ -1,6 +1,8 @@
 //! Time integration to a settled, averaged steady state, shared by `run` and `compare`.
 
 use super::CliError;
+use crate::io::atomic::write_atomic;
+use crate::io::plot::{Chart, Series};
 use crate::io::report::SteadyStateReport;
 use crate::io::scenario::Scenario;
 use crate::model::Model;
@@ -10,6 +12,7 @@ use crate::solvers::settle::{SettleMonitor, SettleOptions};
 use crate::solvers::transient::{GeneralizedAlpha, Observer, TransientOptions, TransientStats};
 use crate::state::State;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::path::Path;
 
 /// The sensors of the scenario's outputs, or each body's speed about its link x axis.
 pub fn sensors(sc: &Scenario) -> Vec<SensorSpec> {
@@ -65,6 +68,13 @@ pub struct TransientOutcome {
     pub state: State,
     /// Integrator counters.
     pub stats: TransientStats,
+    /// The largest drift of a body speed across the averaging window: `(body,
+    /// |mean of second half - mean of first half| / |mean|)`. A settled run has round-off
+    /// here; a run still winding up shows it, so an average is never passed off as steady.
+    pub speed_drift: Option<(String, f64)>,
+    /// True when the scenario settles by a fixed time (the paper's schedule), false when by
+    /// detected stationarity.
+    pub fixed_schedule: bool,
     /// Wall time (s).
     pub wall_s: f64,
 }
@@ -151,7 +161,10 @@ pub fn integrate(
         rec.record(model, &state);
     }
     let settled_at = monitor.as_ref().and_then(|m| m.settled_at());
+    let speed_drift = speed_drift(&samples);
     Ok(TransientOutcome {
+        speed_drift,
+        fixed_schedule: an.settle_tolerance.is_none(),
         recorder: rec,
         settled_at,
         averaged: SteadyStateReport::mean(&samples, Some(&sc.spec)),
@@ -160,6 +173,103 @@ pub fn integrate(
         stats,
         wall_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// The body speed that changes most between the first and second half of `samples`
+/// (relative to its mean); speeds below 1e-9 rad/s (bodies at rest) are skipped.
+fn speed_drift(samples: &[SteadyStateReport]) -> Option<(String, f64)> {
+    if samples.len() < 4 {
+        return None;
+    }
+    let half = samples.len() / 2;
+    let mean = |s: &[SteadyStateReport], k: &str| {
+        s.iter().map(|r| r.speeds_rad_s[k]).sum::<f64>() / s.len() as f64
+    };
+    let mut worst: Option<(String, f64)> = None;
+    for k in samples[0].speeds_rad_s.keys() {
+        let (a, b) = (mean(&samples[..half], k), mean(&samples[half..], k));
+        let m = 0.5 * (a + b);
+        if m.abs() < 1e-9 {
+            continue;
+        }
+        let d = (b - a).abs() / m.abs();
+        if worst.as_ref().is_none_or(|w| d > w.1) {
+            worst = Some((k.clone(), d));
+        }
+    }
+    worst
+}
+
+/// Write `--out DIR` results of one or more runs: `<scenario>_time_history.csv` per run,
+/// and for every output channel an SVG and a PNG chart with one curve per run (for
+/// `compare` the Fig. 9 histories of both scenarios on one chart). Returns the files.
+pub fn write_histories(dir: &Path, runs: &[(&str, &Recorder)]) -> Result<Vec<String>, CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Output(format!("cannot create {}: {e}", dir.display())))?;
+    let mut files = Vec::new();
+    for (name, rec) in runs {
+        let path = dir.join(format!("{}_time_history.csv", file_stem(name)));
+        write_atomic(&path, csv(rec).as_bytes())
+            .map_err(|e| CliError::Output(format!("cannot write {}: {e}", path.display())))?;
+        files.push(path.display().to_string());
+    }
+    let Some((_, first)) = runs.first() else {
+        return Ok(files);
+    };
+    for channel in first.names() {
+        let mut chart = Chart::new(channel.clone(), "time (s)", channel_unit(channel));
+        for (name, rec) in runs {
+            if let Some(v) = rec.channel(channel) {
+                chart = chart.series(Series::new(*name, rec.time.clone(), v.to_vec()));
+            }
+        }
+        let stem = dir.join(file_stem(channel));
+        match chart.write(&stem) {
+            Ok(()) => {
+                files.push(stem.with_extension("svg").display().to_string());
+                files.push(stem.with_extension("png").display().to_string());
+            }
+            // a channel that is NaN throughout has nothing to draw; its CSV column says so
+            Err(crate::io::plot::PlotError::Empty(_)) => {}
+            Err(e) => return Err(CliError::Output(e.to_string())),
+        }
+    }
+    Ok(files)
+}
+
+/// A file-name-safe version of a channel or scenario name.
+fn file_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// The axis label of a channel, from the unit suffix of its quantity name.
+fn channel_unit(channel: &str) -> String {
+    let unit = if channel.ends_with("_rad_s") || channel.contains("speed") {
+        "rad/s"
+    } else if channel.ends_with("_rad") {
+        "rad"
+    } else if channel.ends_with("_nm") {
+        "N m"
+    } else if channel.ends_with("_n") {
+        "N"
+    } else if channel.ends_with("_m") || channel.contains("position") {
+        "m"
+    } else {
+        ""
+    };
+    if unit.is_empty() {
+        channel.to_string()
+    } else {
+        format!("{channel} ({unit})")
+    }
 }
 
 /// CSV of a recorder (`time_s`, then one column per channel).
