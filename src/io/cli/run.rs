@@ -22,7 +22,8 @@ pub struct RunArgs {
     /// Write time histories (time_history.csv) into this directory.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Override the scenario's end time (s).
+    /// Override the scenario's end time (s). With a fixed settle schedule (the paper's
+    /// 1 s settle + 2 s average) the averaging window is moved to end at this time.
     #[arg(long, value_name = "SECONDS")]
     pub end_time: Option<f64>,
 }
@@ -78,17 +79,38 @@ fn element_outputs(model: &Model, state: &State) -> Value {
     Value::Object(all)
 }
 
+/// With a fixed settle schedule, settle until `end - average_window` so that the run ends
+/// at `end` (a longer settle for a slow speed mode, without editing the file).
+fn shift_fixed_schedule(sc: &mut Scenario, end: f64) -> Result<(), CliError> {
+    let an = &mut sc.spec.analysis;
+    if an.settle_tolerance.is_some() || an.settle_window.is_none() {
+        return Ok(());
+    }
+    let average = an.average_window.unwrap_or(0.0);
+    if end <= average {
+        return Err(CliError::Output(format!(
+            "--end-time {end} s must exceed the averaging window of {average} s"
+        )));
+    }
+    an.settle_window = Some(end - average);
+    an.end_time = end;
+    Ok(())
+}
+
 /// Run `run`.
 pub fn execute(a: &RunArgs) -> Result<(), CliError> {
-    let sc = Scenario::open(&a.scenario)?;
+    let mut sc = Scenario::open(&a.scenario)?;
     let model = sc.compile()?;
-    let an = &sc.spec.analysis;
-    let end = a.end_time.unwrap_or(an.end_time);
+    let end = a.end_time.unwrap_or(sc.spec.analysis.end_time);
     if !(end.is_finite() && end > 0.0) {
         return Err(CliError::Output(format!(
             "--end-time must be > 0, got {end}"
         )));
     }
+    if a.end_time.is_some() {
+        shift_fixed_schedule(&mut sc, end)?;
+    }
+    let an = &sc.spec.analysis;
     let out = super::transient::integrate(&sc, &model, end, a.json)?;
     let (rec, state, stats) = (&out.recorder, &out.state, out.stats);
     let wall = out.wall_s;

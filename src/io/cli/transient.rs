@@ -176,7 +176,9 @@ pub fn integrate(
 }
 
 /// The body speed that changes most between the first and second half of `samples`
-/// (relative to its mean); speeds below 1e-9 rad/s (bodies at rest) are skipped.
+/// (relative to its mean). Only spinning bodies count: a body whose mean speed is below
+/// 1e-3 of the fastest body's (a case rocking on its mounts, a body at rest) has no
+/// meaningful relative drift.
 fn speed_drift(samples: &[SteadyStateReport]) -> Option<(String, f64)> {
     if samples.len() < 4 {
         return None;
@@ -185,11 +187,19 @@ fn speed_drift(samples: &[SteadyStateReport]) -> Option<(String, f64)> {
     let mean = |s: &[SteadyStateReport], k: &str| {
         s.iter().map(|r| r.speeds_rad_s[k]).sum::<f64>() / s.len() as f64
     };
+    let halves: Vec<(&String, f64, f64)> = samples[0]
+        .speeds_rad_s
+        .keys()
+        .map(|k| (k, mean(&samples[..half], k), mean(&samples[half..], k)))
+        .collect();
+    let fastest = halves
+        .iter()
+        .map(|(_, a, b)| (0.5 * (a + b)).abs())
+        .fold(0.0, f64::max);
     let mut worst: Option<(String, f64)> = None;
-    for k in samples[0].speeds_rad_s.keys() {
-        let (a, b) = (mean(&samples[..half], k), mean(&samples[half..], k));
+    for (k, a, b) in halves {
         let m = 0.5 * (a + b);
-        if m.abs() < 1e-9 {
+        if !(m.abs() > 1e-3 * fastest) || m.abs() < 1e-9 {
             continue;
         }
         let d = (b - a).abs() / m.abs();
