@@ -97,6 +97,25 @@ fn check_summarises_as_table_and_json() {
 }
 
 #[test]
+fn check_weighs_the_flexible_shaft_line() {
+    let o = run(&["check", "resilient", "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // reference-gearbox.md: one steel tube, 0.6 m outer / 0.25 m inner diameter, 109 m,
+    // 7850 kg/m^3, no point masses on the line: m = rho pi/4 (D^2 - d^2) L. Tolerance: the
+    // FE mass is u^T M u of consistent beam mass matrices, exact for a rigid translation
+    // up to round-off.
+    let line = 7850.0 * std::f64::consts::FRAC_PI_4 * (0.6f64.powi(2) - 0.25f64.powi(2)) * 109.0;
+    let fe = v["mass_flexible_bodies_kg"]["shaft_line"].as_f64().unwrap();
+    assert!((fe - line).abs() <= 1e-9 * line, "{fe} vs {line}");
+    let rigid = v["mass_rigid_bodies_kg"].as_f64().unwrap();
+    let total = v["mass_total_kg"].as_f64().unwrap();
+    assert!((total - rigid - line).abs() <= 1e-9 * total);
+    // the 13 rigid bodies of the reference train sum to 116 t
+    assert!((rigid - 1.16e5).abs() < 1e-6, "{rigid}");
+}
+
+#[test]
 fn run_reports_final_state_as_json_and_writes_csv_atomically() {
     let dir = tmp("run");
     let o = run(&[

@@ -30,6 +30,7 @@ mod analysis;
 mod body;
 pub mod build;
 mod build_elements;
+pub use build_elements::flexible_body_masses;
 mod chock;
 mod connector;
 pub mod error;

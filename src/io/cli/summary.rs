@@ -26,8 +26,15 @@ pub fn element_counts(spec: &ModelSpec) -> Vec<(&'static str, usize)> {
     ]
 }
 
+/// Mass of each flexible body (empty when the scenario has none; the model compiled, so
+/// its FE systems assemble).
+fn flexible_masses(sc: &Scenario) -> Vec<(String, f64)> {
+    crate::model::spec::flexible_body_masses(&sc.spec).unwrap_or_default()
+}
+
 /// The `check` report as JSON.
 pub fn check_json(sc: &Scenario, model: &Model) -> Value {
+    let flexible = flexible_masses(sc);
     let bodies: Vec<Value> = model
         .bodies()
         .iter()
@@ -57,7 +64,9 @@ pub fn check_json(sc: &Scenario, model: &Model) -> Value {
         "elements": counts,
         "dof": model.n_dof(),
         "constraints": model.n_multipliers(),
-        "mass_total_kg": model.total_mass(),
+        "mass_rigid_bodies_kg": model.total_mass(),
+        "mass_flexible_bodies_kg": flexible.iter().map(|(n, m)| (n.clone(), json!(m))).collect::<serde_json::Map<_, _>>(),
+        "mass_total_kg": model.total_mass() + flexible.iter().map(|(_, m)| m).sum::<f64>(),
         "gravity_m_s2": sc.spec.gravity,
         "warnings": sc.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
     })
@@ -66,13 +75,25 @@ pub fn check_json(sc: &Scenario, model: &Model) -> Value {
 /// The `check` report as a table.
 pub fn check_text(sc: &Scenario, model: &Model) -> String {
     let mut s = format!("scenario {} ({})\n", sc.spec.name, sc.file);
+    let flexible = flexible_masses(sc);
+    let flex_total: f64 = flexible.iter().map(|(_, m)| m).sum();
     s += &format!(
         "  {} bodies, {} DOF, {} constraint equations, total mass {:.6e} kg\n",
         model.bodies().len(),
         model.n_dof(),
         model.n_multipliers(),
-        model.total_mass()
+        model.total_mass() + flex_total
     );
+    if !flexible.is_empty() {
+        s += &format!(
+            "  (rigid bodies {:.6e} kg; flexible bodies{})\n",
+            model.total_mass(),
+            flexible
+                .iter()
+                .map(|(n, m)| format!(" {n} {m:.6e} kg"))
+                .collect::<String>()
+        );
+    }
     s += "  bodies:\n";
     for b in model.bodies() {
         let j = b.inertia;

@@ -465,3 +465,18 @@ pub(super) fn flexible_body(
     }
     Ok(())
 }
+
+/// Mass (kg) of each flexible body of `spec`, by name: `u^T M u` of its FE model before
+/// reduction (beams and point masses) for a unit translation field `u`, so imported
+/// matrices are weighed the same way as meshed lines.
+pub fn flexible_body_masses(spec: &ModelSpec) -> Result<Vec<(String, f64)>, SpecError> {
+    spec.flexible_bodies
+        .iter()
+        .map(|f| {
+            let sys = fe_system(spec, f, &stations(f))?;
+            let u = sys.translation_field([1.0, 0.0, 0.0]);
+            let mu = sys.load_of_acceleration([1.0, 0.0, 0.0]);
+            Ok((f.name.clone(), u.iter().zip(&mu).map(|(a, b)| a * b).sum()))
+        })
+        .collect()
+}
