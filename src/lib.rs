@@ -29,3 +29,8 @@ pub mod solvers;
 pub mod state;
 
 pub use error::Error;
+
+/// The README's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
