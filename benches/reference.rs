@@ -1,13 +1,13 @@
 //! Criterion group `reference` on the two reference scenarios of
-//! `../shared/reference-gearbox.md` (12 bodies, 26 bearings, 8 meshes, 4 quill shafts,
-//! 2 coupling joints, the 90-mode shaft line; 1 134 DOFs with the case on 8 isolators):
+//! `../shared/reference-gearbox.md` (12 bodies and the case, 26 bearings, 8 meshes,
+//! 4 quill shafts, 2 coupling joints, the 90-mode shaft line; 254 DOFs):
 //!
 //! - `compile_resilient`: scenario text (embedded) to a compiled `Model`: parse, validate,
 //!   mesh and reduce the 110 m shaft line (Craig-Bampton, 90 modes), assemble.
 //! - `steady_hard`, `steady_resilient`: the direct steady state from the nominal speed
 //!   pattern (what `driveline compare` runs first).
-//! - `run_hard_0.1s`: 1 000 generalized-alpha steps (h = 1e-4 s, rho_inf = 0.9) of the
-//!   hard-mounted train from its steady state; the paper's 3 s schedule is 30x this.
+//! - `run_hard_3s`: the paper's schedule, 30 000 generalized-alpha steps (h = 1e-4 s,
+//!   rho_inf = 0.9) of the hard-mounted train from its steady state (real time is 3 s).
 //!
 //! The model is compiled once per benchmark; each iteration starts from a fresh state.
 
@@ -53,12 +53,12 @@ fn bench(c: &mut Criterion) {
         rho_inf: sc.spec.analysis.rho_inf,
         ..Default::default()
     };
-    g.bench_function("run_hard_0.1s", |b| {
+    g.bench_function("run_hard_3s", |b| {
         b.iter(|| {
             let mut s = base.clone();
             let mut ga = GeneralizedAlpha::new(&model, opts).expect("integrator");
             ga.initialize(&mut s).expect("initial accelerations");
-            black_box(ga.run(&mut s, base.t + 0.1, &mut ()).expect("run").steps)
+            black_box(ga.run(&mut s, base.t + 3.0, &mut ()).expect("run").steps)
         })
     });
     g.finish();

@@ -269,3 +269,30 @@ fn an_interrupted_run_leaves_the_previous_complete_file() {
     assert_eq!(std::fs::read(dir.join(csv)).unwrap(), before);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn steady_and_check_write_their_documents_with_out() {
+    let dir = tmp("steady_out");
+    let d = dir.to_str().unwrap();
+    let o = run(&["steady", "hard_mounted", "--json", "--out", d]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["files"].as_array().unwrap().len(), 3);
+    // the file is the document printed (less the file list)
+    let f: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("hard_mounted_steady_state.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(f["steady_state"], v["steady_state"]);
+    let o = run(&["check", "hard_mounted", "--out", d]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(
+        files_in(&dir),
+        [
+            "hard_mounted_check.json",
+            "hard_mounted_loads.csv",
+            "hard_mounted_meshes.csv",
+            "hard_mounted_steady_state.json"
+        ]
+    );
+}

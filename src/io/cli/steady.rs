@@ -16,6 +16,57 @@ pub struct SteadyArgs {
     /// Print one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
+    /// Write `<scenario>_steady_state.json` (the `--json` document) and CSV tables of the
+    /// bearing and isolator loads and of the meshes into this directory.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<std::path::PathBuf>,
+}
+
+/// Write the JSON document and the CSV tables of `report` into `dir` (each file atomically);
+/// returns the paths written.
+fn write_tables(
+    dir: &std::path::Path,
+    name: &str,
+    doc: &serde_json::Value,
+    report: &SteadyStateReport,
+) -> Result<Vec<String>, CliError> {
+    let io = |e: std::io::Error| CliError::Output(format!("{}: {e}", dir.display()));
+    std::fs::create_dir_all(dir).map_err(io)?;
+    let stem = super::transient::file_stem(name);
+    let mut files = Vec::new();
+    let mut put = |file: String, text: String| -> Result<(), CliError> {
+        let path = dir.join(file);
+        crate::io::atomic::write_atomic(&path, text.as_bytes())
+            .map_err(|e| CliError::Output(format!("{}: {e}", path.display())))?;
+        files.push(path.display().to_string());
+        Ok(())
+    };
+    let json = serde_json::to_string_pretty(doc).map_err(|e| CliError::Output(e.to_string()))?;
+    put(format!("{stem}_steady_state.json"), json + "\n")?;
+    let mut loads = String::from("element,kind,force_x_n,force_y_n,force_z_n,magnitude_n\n");
+    for (kind, set) in [
+        ("bearing", &report.bearings),
+        ("isolator", &report.isolators),
+    ] {
+        for b in set {
+            let f = b.force_n;
+            loads += &format!(
+                "{},{kind},{:e},{:e},{:e},{:e}\n",
+                b.name, f[0], f[1], f[2], b.magnitude_n
+            );
+        }
+    }
+    put(format!("{stem}_loads.csv"), loads)?;
+    let mut meshes =
+        String::from("element,transmission_error_rad,mesh_deflection_rad,moment_nm,force_n\n");
+    for m in &report.meshes {
+        meshes += &format!(
+            "{},{:e},{:e},{:e},{:e}\n",
+            m.name, m.transmission_error_rad, m.mesh_deflection_rad, m.moment_nm, m.force_n
+        );
+    }
+    put(format!("{stem}_meshes.csv"), meshes)?;
+    Ok(files)
 }
 
 /// Direct steady state of a scenario: `(report, solver report, wall time s)`.
@@ -38,8 +89,7 @@ pub fn solve(sc: &Scenario) -> Result<(SteadyStateReport, SteadyReport, State, f
 pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
     let sc = Scenario::open(&a.scenario)?;
     let (report, rep, _, wall) = solve(&sc)?;
-    if a.json {
-        return print_json(&json!({
+    let doc = json!({
             "scenario": sc.spec.name,
             "file": sc.file,
             "steady_state": report,
@@ -52,7 +102,15 @@ pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
             },
             "timing": {"wall_s": wall, "steps": 0},
             "warnings": sc.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
-        }));
+    });
+    let files = match &a.out {
+        Some(dir) => write_tables(dir, &sc.spec.name, &doc, &report)?,
+        None => Vec::new(),
+    };
+    if a.json {
+        let mut doc = doc;
+        doc["files"] = json!(files);
+        return print_json(&doc);
     }
     for w in &sc.warnings {
         eprintln!("warning: {w}");
@@ -67,5 +125,8 @@ pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
         rep.speed_scale
     );
     print!("{}", report.table());
+    for f in &files {
+        println!("wrote {f}");
+    }
     Ok(())
 }

@@ -248,7 +248,7 @@ pub fn write_histories(dir: &Path, runs: &[(&str, &Recorder)]) -> Result<Vec<Str
 }
 
 /// A file-name-safe version of a channel or scenario name.
-fn file_stem(name: &str) -> String {
+pub(crate) fn file_stem(name: &str) -> String {
     name.chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
