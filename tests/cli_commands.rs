@@ -296,3 +296,24 @@ fn steady_and_check_write_their_documents_with_out() {
         ]
     );
 }
+
+#[test]
+fn steady_tolerance_of_the_scenario_reaches_the_solver() {
+    let iterations = |path: &str| {
+        let o = run(&["steady", path, "--json"]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["convergence"]["iterations"].as_u64().unwrap()
+    };
+    let original = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/hard_mounted.urdf");
+    let xml = std::fs::read_to_string(original).unwrap();
+    let loose = xml.replacen("<analysis ", "<analysis steady_tolerance=\"1e-3\" ", 1);
+    assert_ne!(loose, xml);
+    let dir = tmp("steady_tol");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("loose.urdf");
+    std::fs::write(&path, loose).unwrap();
+    let (tight, loose) = (iterations(original), iterations(path.to_str().unwrap()));
+    // Newton converges quadratically: stopping at 1e-3 instead of 1e-12 saves iterations
+    assert!(loose < tight, "{loose} vs {tight} iterations");
+}

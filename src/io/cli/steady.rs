@@ -74,7 +74,14 @@ pub fn solve(sc: &Scenario) -> Result<(SteadyStateReport, SteadyReport, State, f
     let model = sc.compile()?;
     let t0 = std::time::Instant::now();
     let mut state = State::initial(&model);
-    let rep = solve_steady(&model, &mut state, SteadyOptions::default())
+    let mut opts = SteadyOptions::default();
+    // <analysis steady_tolerance>: both convergence tests of the Newton iteration (the
+    // configuration correction, m or rad, and the relative speed correction)
+    if let Some(tol) = sc.spec.analysis.steady_tolerance {
+        opts.abs_tol = tol;
+        opts.speed_tol = tol;
+    }
+    let rep = solve_steady(&model, &mut state, opts)
         .map_err(|e| CliError::Solve(format!("{}: steady state failed: {e}", sc.file)))?;
     let wall = t0.elapsed().as_secs_f64();
     Ok((
