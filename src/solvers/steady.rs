@@ -320,6 +320,16 @@ pub fn solve_steady(
         };
         lu.factor(&vals).map_err(singular)?;
         lu.solve_in_place(&mut rhs).map_err(singular)?;
+        // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as a
+        // whole. It is taken only when a direction is (nearly) unrestrained at the guess,
+        // e.g. gears resting inside their backlash with no mesh stiffness; the scaled step
+        // closes the gap and the next Jacobian has the mesh back.
+        const MAX_STEP: f64 = 1.0;
+        let largest = rhs[..n_dof].iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        if largest > MAX_STEP {
+            let f = MAX_STEP / largest;
+            rhs.iter_mut().for_each(|x| *x *= f);
+        }
         let mut step: f64 = 0.0;
         for i in 0..n_dof {
             dq[i] += rhs[i];
