@@ -10,68 +10,17 @@
 //! - `shaftline_3s`: 3 s (30 000 steps of 1e-4 s, rho_inf 0.9) of the reduced reference line
 //!   (90 modes) spinning at 140 rpm on its thrust and ten line-bearing constraints under
 //!   gravity, the flange spin prescribed, from the undeformed line (the model of
-//!   `tests/flexible_body.rs`).
+//!   `reference_models::spinning_line`, as in `tests/flexible_body.rs`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::elements::flexible_joint::{CoordinateSupport, FlexibleJoint};
-use driveline::elements::superelement::Superelement;
 use driveline::fe::{
     self, BeamModel, DofMask, EigenOptions, Material, ModeSelection, NodeRef, ReductionOptions,
     Segment, ShaftLineSpec, ShearModel, reference,
 };
 use driveline::prelude::*;
+use driveline::reference_models::spinning_line::spinning_shaft_line;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
-
-/// The reduced reference line spinning at 140 rpm on its bearing constraints (see
-/// `tests/flexible_body.rs`).
-fn spinning_line() -> Model {
-    const W: f64 = 14.6608;
-    let free = reference::shaft_line().assemble().expect("reference line");
-    let red = fe::reduce(
-        &free,
-        &reference::interface_nodes(),
-        &reference::paper_options(),
-    )
-    .expect("reduce");
-    let n = red.n();
-    let coords = |name: &str| red.interface_coordinates(name).expect("interface").to_vec();
-    let flange = coords("flange");
-    let mut v0 = vec![0.0; n];
-    for name in reference::INTERFACE_NODES {
-        v0[coords(name)[3]] = W;
-    }
-    let mut b = ModelBuilder::new();
-    b.gravity([0.0, 0.0, -9.81]);
-    b.add_linear_node("line", vec![0.0; n], v0);
-    b.add_element(Box::new(Superelement::new(
-        "shaft_line",
-        "line",
-        &red,
-        Some(flange[3]),
-    )));
-    b.add_connector(CoordinateSupport::new("TB", "line", coords("TB")[0], 3));
-    for i in 1..=10 {
-        let c = coords(&format!("B{i}"))[1];
-        b.add_connector(CoordinateSupport::new(&format!("B{i}"), "line", c, 2));
-    }
-    b.add_body(
-        RigidBody::new("hub")
-            .mass(1e-6)
-            .inertia_diag([1e-6, 1e-6, 1e-6])
-            .position([reference::FLANGE_X, 0.0, 0.0])
-            .angular_velocity([W, 0.0, 0.0]),
-    );
-    b.add_connector(FlexibleJoint::new("flange", "hub", "line", flange[0]));
-    b.add_marker(Marker::new("hub_ref", "ground").at([reference::FLANGE_X, 0.0, 0.0]));
-    b.add_connector(SpeedConstraint::new(
-        "motor",
-        "hub_ref",
-        "hub",
-        SpeedProfile::Constant(W),
-    ));
-    b.compile().expect("spinning line compiles")
-}
 
 fn shaft_20m() -> BeamModel {
     ShaftLineSpec {
@@ -130,7 +79,8 @@ fn flex_benches(c: &mut Criterion) {
 }
 
 fn shaftline_3s(c: &mut Criterion) {
-    let model = spinning_line();
+    let (model, _) =
+        spinning_shaft_line(&reference::paper_options(), 14.6608).expect("spinning line");
     let opts = TransientOptions {
         step: 1e-4,
         rho_inf: 0.9,

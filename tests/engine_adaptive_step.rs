@@ -3,6 +3,7 @@
 //! decays, and a load step makes it shrink again.
 
 use driveline::prelude::*;
+use driveline::reference_models::oscillator::BushingOscillator;
 use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
 use nalgebra::Vector3;
 
@@ -11,18 +12,16 @@ const K: f64 = 1e6;
 const ZETA: f64 = 0.05;
 const X0: f64 = 1e-3;
 
-/// 100 kg on a bushing to ground, released from 1 mm: omega_n = 100 rad/s, zeta = 0.05.
+const OSC: BushingOscillator = BushingOscillator {
+    mass: M,
+    stiffness: K,
+    zeta: ZETA,
+};
+
+/// 100 kg on a bushing to ground, released from 1 mm: omega_n = 100 rad/s, zeta = 0.05;
+/// optionally a 1 kN step load along x at `load_at`.
 fn model(load_at: Option<f64>) -> Model {
-    let c = 2.0 * ZETA * (K * M).sqrt();
-    let mut b = ModelBuilder::new();
-    b.add_body(RigidBody::new("mass").mass(M).inertia_diag([1.0, 1.0, 1.0]));
-    b.add_marker(Marker::new("anchor", "ground"));
-    b.add_marker(Marker::new("attach", "mass"));
-    b.add_connector(
-        Bushing::new("spring", "anchor", "attach")
-            .stiffness_diag([K, 1e7, 1e7, 1e5, 1e5, 1e5])
-            .damping_diag([c, 0.0, 0.0, 0.0, 0.0, 0.0]),
-    );
+    let mut b = OSC.builder();
     if let Some(t1) = load_at {
         // 1 kN along x switched on at t1 (a user closure load)
         b.add_element(Box::new(UserLoad::new("kick", "attach", move |t, _| {
@@ -34,9 +33,7 @@ fn model(load_at: Option<f64>) -> Model {
 }
 
 fn exact(t: f64) -> f64 {
-    let wn = (K / M).sqrt();
-    let wd = wn * (1.0 - ZETA * ZETA).sqrt();
-    (-ZETA * wn * t).exp() * X0 * ((wd * t).cos() + ZETA * wn / wd * (wd * t).sin())
+    OSC.exact(t, X0)
 }
 
 struct Run {

@@ -2,6 +2,7 @@
 //! accuracy of the generalized-alpha integrator.
 
 use driveline::prelude::*;
+use driveline::reference_models::oscillator::BushingOscillator;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const M: f64 = 100.0;
@@ -11,24 +12,18 @@ const X0: f64 = 1e-3;
 
 /// A 100 kg body on a bushing to ground (unloaded at x = 0), released from x0 = 1 mm:
 /// omega_n = 100 rad/s, zeta = 0.02. Other directions are stiff and unexcited.
+const OSC: BushingOscillator = BushingOscillator {
+    mass: M,
+    stiffness: K,
+    zeta: ZETA,
+};
+
 fn model() -> Model {
-    let c = 2.0 * ZETA * (K * M).sqrt();
-    let mut b = ModelBuilder::new();
-    b.add_body(RigidBody::new("mass").mass(M).inertia_diag([1.0, 1.0, 1.0]));
-    b.add_marker(Marker::new("anchor", "ground"));
-    b.add_marker(Marker::new("attach", "mass"));
-    b.add_connector(
-        Bushing::new("spring", "anchor", "attach")
-            .stiffness_diag([K, 1e7, 1e7, 1e5, 1e5, 1e5])
-            .damping_diag([c, 0.0, 0.0, 0.0, 0.0, 0.0]),
-    );
-    b.compile().unwrap()
+    OSC.builder().compile().unwrap()
 }
 
 fn exact(t: f64) -> f64 {
-    let wn = (K / M).sqrt();
-    let wd = wn * (1.0 - ZETA * ZETA).sqrt();
-    (-ZETA * wn * t).exp() * X0 * ((wd * t).cos() + ZETA * wn / wd * (wd * t).sin())
+    OSC.exact(t, X0)
 }
 
 /// Largest |x - x_exact| over 0.2 s (three periods) sampled every step.

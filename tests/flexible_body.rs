@@ -1,58 +1,16 @@
 //! The reduced shaft line as a flexible body inside the multibody system: spinning at
 //! 140 rpm on its bearing constraints under gravity, it has the static FE reactions.
 
-use driveline::elements::flexible_joint::{CoordinateSupport, FlexibleJoint};
-use driveline::elements::superelement::Superelement;
 use driveline::fe::{self, reference};
 use driveline::prelude::*;
+use driveline::reference_models::spinning_line::spinning_shaft_line;
 use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const W: f64 = 14.6608; // 140 rpm
 
-/// The free reference line reduced on its 13 interface nodes, as a linear node with a
-/// superelement, supports at TB (lateral + axial) and B1..B10 (lateral), and a light hub at
-/// the flange whose spin is prescribed.
 fn model(options: fe::ReductionOptions) -> (Model, fe::ReducedModel) {
-    let free = reference::shaft_line().assemble().unwrap();
-    let red = fe::reduce(&free, &reference::interface_nodes(), &options).unwrap();
-    let n = red.n();
-    let flange = red.interface_coordinates("flange").unwrap().to_vec();
-    let mut v0 = vec![0.0; n];
-    for name in reference::INTERFACE_NODES {
-        v0[red.interface_coordinates(name).unwrap()[3]] = W; // rigid spin of the line
-    }
-    let mut b = ModelBuilder::new();
-    b.gravity([0.0, 0.0, -9.81]);
-    b.add_linear_node("line", vec![0.0; n], v0);
-    b.add_element(Box::new(Superelement::new(
-        "shaft_line",
-        "line",
-        &red,
-        Some(flange[3]),
-    )));
-    let tb = red.interface_coordinates("TB").unwrap()[0];
-    b.add_connector(CoordinateSupport::new("TB", "line", tb, 3));
-    for i in 1..=10 {
-        let c = red.interface_coordinates(format!("B{i}").as_str()).unwrap()[1];
-        b.add_connector(CoordinateSupport::new(&format!("B{i}"), "line", c, 2));
-    }
-    b.add_body(
-        RigidBody::new("hub")
-            .mass(1e-6)
-            .inertia_diag([1e-6, 1e-6, 1e-6])
-            .position([reference::FLANGE_X, 0.0, 0.0])
-            .angular_velocity([W, 0.0, 0.0]),
-    );
-    b.add_connector(FlexibleJoint::new("flange", "hub", "line", flange[0]));
-    b.add_marker(Marker::new("hub_ref", "ground").at([reference::FLANGE_X, 0.0, 0.0]));
-    b.add_connector(SpeedConstraint::new(
-        "motor",
-        "hub_ref",
-        "hub",
-        SpeedProfile::Constant(W),
-    ));
-    (b.compile().unwrap(), red)
+    spinning_shaft_line(&options, W).unwrap()
 }
 
 fn fe_reactions() -> Vec<f64> {

@@ -220,4 +220,6 @@ impl GearPair {
 }
 
 pub mod gearbox;
+pub mod oscillator;
+pub mod spinning_line;
 pub use gearbox::{Mounting, ReferenceGearbox, ShaftLineModes};
