@@ -317,3 +317,21 @@ fn steady_tolerance_of_the_scenario_reaches_the_solver() {
     // Newton converges quadratically: stopping at 1e-3 instead of 1e-12 saves iterations
     assert!(loose < tight, "{loose} vs {tight} iterations");
 }
+
+#[cfg(unix)]
+#[test]
+fn a_closed_stdout_ends_the_program_quietly() {
+    // `true` exits without reading while the steady state is computed (tens of ms), so
+    // every line of the report meets a closed pipe: that must not turn into a panic and a
+    // backtrace on stderr.
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "'{}' steady hard_mounted | true",
+            env!("CARGO_BIN_EXE_driveline")
+        ))
+        .output()
+        .unwrap();
+    let err = text(&o.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
