@@ -18,11 +18,10 @@
 use crate::assembly::{JacobianRequest, Workspace, assemble};
 use crate::elements::Coefficients;
 use crate::error::{Contributor, SolveError};
-use crate::math::rotation::skew;
+use crate::math::rotation::{rotate_left, skew};
 use crate::math::sparse::{LuFailure, SparseLu, SparsePattern};
 use crate::model::Model;
 use crate::nodes::NodeKind;
-use crate::solvers::config::retract;
 use crate::state::State;
 use nalgebra::Vector3;
 
@@ -94,6 +93,30 @@ fn steady_velocity(model: &Model, reference: &State, pat: &Pattern, s: f64, stat
     state.a.fill(0.0);
 }
 
+/// Apply the correction `f dq` to `state` as a left increment of each rigid orientation
+/// (`R <- exp(f dq) R`) and an addition to positions and linear coordinates.
+fn increment_scaled(model: &Model, dq: &[f64], f: f64, state: &mut State) {
+    for node in model.nodes() {
+        let o = node.dof_offset;
+        match node.kind {
+            NodeKind::Rigid => {
+                let p = &mut state.rigid[node.config_offset];
+                p.position += Vector3::new(dq[o], dq[o + 1], dq[o + 2]) * f;
+                p.orientation = rotate_left(
+                    &(Vector3::new(dq[o + 3], dq[o + 4], dq[o + 5]) * f),
+                    &p.orientation,
+                );
+            }
+            NodeKind::Linear { n } => {
+                let c = node.config_offset;
+                for i in 0..n {
+                    state.linear[c + i] += f * dq[o + i];
+                }
+            }
+        }
+    }
+}
+
 /// Solve for the steady state in place. `state` holds the initial guess: the train at its
 /// nominal speeds (their pattern fixes the speed ratios) in the undeformed configuration.
 pub fn solve_steady(
@@ -157,7 +180,9 @@ pub fn solve_steady(
     let mut forces = vec![0.0; n_dof];
     let mut phi = vec![0.0; n_mult];
     let mut phi_t = vec![0.0; n_mult];
-    let mut dq = vec![0.0; n_dof];
+    // Phase of the train along the speed pattern, accumulated from the corrections (the
+    // gauge that removes the free spin from the Newton system).
+    let mut phase = 0.0;
     let mut s = 1.0;
     let mut rhs = vec![0.0; nb];
     let coeff = |m: f64, d: f64, k: f64, l: f64, c: f64| Coefficients {
@@ -175,7 +200,6 @@ pub fn solve_steady(
         }
     };
     for it in 0..opts.max_iterations {
-        retract(model, &reference, &dq, state);
         state.t = t0;
         steady_velocity(model, &reference, &pat, s, state);
         let bad = assemble(
@@ -304,8 +328,7 @@ pub fn solve_steady(
             rhs[n_dof + m] = -phi[m];
         }
         if !prescribed {
-            let g: f64 = vdir.iter().zip(&dq).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
-            rhs[n] = -g;
+            rhs[n] = -phase;
         }
         let singular = |f: LuFailure| SolveError::Singular {
             t: t0,
@@ -332,9 +355,52 @@ pub fn solve_steady(
         }
         let mut step: f64 = 0.0;
         for i in 0..n_dof {
-            dq[i] += rhs[i];
             step = step.max(rhs[i].abs());
         }
+        // Backtracking: while far from the solution, halve the correction until the
+        // largest residual force drops (a guess with gears inside their backlash makes
+        // full Newton steps cycle between the flanks). Near the solution the full step is
+        // always taken: its residual is round-off.
+        let r0 = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+        if step > 1e-8 {
+            let mut best = (f64::INFINITY, 1.0);
+            let mut lambda_step = 1.0;
+            for _ in 0..7 {
+                let mut trial = state.clone();
+                increment_scaled(model, &rhs[..n_dof], lambda_step, &mut trial);
+                for m in 0..n_mult {
+                    trial.lambda[m] += lambda_step * rhs[n_dof + m];
+                }
+                let st = if prescribed {
+                    s
+                } else {
+                    s + lambda_step * rhs[n]
+                };
+                steady_velocity(model, &reference, &pat, st, &mut trial);
+                assemble(model, &trial, &mut ws, &mut forces, &mut phi, None);
+                let r = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
+                if r < best.0 {
+                    best = (r, lambda_step);
+                }
+                if r < r0 {
+                    break;
+                }
+                lambda_step *= 0.5;
+            }
+            if best.1 < 1.0 {
+                rhs.iter_mut().for_each(|x| *x *= best.1);
+                step *= best.1;
+            }
+        }
+        if !prescribed {
+            phase += vdir.iter().zip(&rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
+        }
+        // Each correction is a left increment of the current configuration, the
+        // perturbation the element Jacobians are taken for. (Accumulating a total increment
+        // from the start and retracting exp(dq) R0 instead mixes the tilt directions by the
+        // SO(3) Jacobian of the accumulated spin phase, J_l(dq), and Newton converges only
+        // linearly: a 0.33 rad phase gave a contraction of (1 - cos 0.33) / 0.33 = 0.16.)
+        increment_scaled(model, &rhs[..n_dof], 1.0, state);
         for m in 0..n_mult {
             state.lambda[m] += rhs[n_dof + m];
         }
@@ -346,7 +412,6 @@ pub fn solve_steady(
             });
         }
         if step <= opts.abs_tol && ds.abs() <= opts.speed_tol * s.abs().max(1e-300) {
-            retract(model, &reference, &dq, state);
             steady_velocity(model, &reference, &pat, s, state);
             model.commit_memory(state);
             assemble(model, state, &mut ws, &mut forces, &mut phi, None);
