@@ -32,6 +32,7 @@ pub mod build;
 mod build_elements;
 mod chock;
 mod connector;
+mod coupling;
 pub mod error;
 mod flexible;
 mod gear_mesh;
@@ -43,6 +44,7 @@ mod warnings;
 pub use analysis::*;
 pub use body::*;
 pub use connector::*;
+pub use coupling::*;
 pub use error::{SpecError, SpecWarning};
 pub use flexible::*;
 pub use gear_mesh::*;
@@ -96,6 +98,12 @@ pub struct ModelSpec {
     /// Coupling joints (seed 002 section 3.3).
     #[serde(default)]
     pub coupling_joints: Vec<CouplingJointSpec>,
+    /// Couplings (flange, gear, disc, diaphragm, fluid, elastomeric; seed 000, seed 001).
+    #[serde(default)]
+    pub couplings: Vec<CouplingSpec>,
+    /// Hertzian ball bearings (seed 001 eq. 1-3).
+    #[serde(default)]
+    pub ball_bearings: Vec<BallBearingSpec>,
     /// Gear meshes.
     #[serde(default)]
     pub gear_meshes: Vec<GearMeshSpec>,

@@ -18,6 +18,8 @@ pub fn element_counts(spec: &ModelSpec) -> Vec<(&'static str, usize)> {
         ("loads", spec.loads.len()),
         ("mounts", spec.mounts.len()),
         ("coupling_joints", spec.coupling_joints.len()),
+        ("couplings", spec.couplings.len()),
+        ("ball_bearings", spec.ball_bearings.len()),
         ("gear_meshes", spec.gear_meshes.len()),
         ("quill_shafts", spec.quill_shafts.len()),
         ("flexible_bodies", spec.flexible_bodies.len()),

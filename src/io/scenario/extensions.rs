@@ -45,7 +45,7 @@ fn matrix36(e: &El<'_, '_>) -> R<[[f64; 6]; 6]> {
 
 /// Name, parent, child and origin of a two-body element (`parent` defaults to
 /// `parent_default` when given).
-fn two_body(
+pub(super) fn two_body(
     r: &mut Reader<'_, '_>,
     e: &El<'_, '_>,
     kids: &[El<'_, '_>],
@@ -592,6 +592,8 @@ pub(super) fn read_extensions<'a, 'i>(r: &mut Reader<'a, 'i>, kids: &[El<'a, 'i>
             "load" => load(r, e)?,
             "mount" => mount(r, e)?,
             "coupling_joint" => coupling_joint(r, e)?,
+            "coupling" => super::couplings::coupling(r, e)?,
+            "ball_bearing" => super::couplings::ball_bearing(r, e)?,
             "quill_shaft" => quill_shaft(r, e)?,
             "gear_mesh" => super::gear_mesh::gear_mesh(r, e)?,
             "flexible_body" => super::flexible::flexible_body(r, e)?,

@@ -20,6 +20,7 @@
 //! ```
 
 mod builtin;
+mod couplings;
 mod extensions;
 mod flexible;
 mod gear_mesh;

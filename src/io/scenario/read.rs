@@ -23,6 +23,8 @@ pub(super) const TOP_LEVEL: &[&str] = &[
     "load",
     "mount",
     "coupling_joint",
+    "coupling",
+    "ball_bearing",
     "gear_mesh",
     "quill_shaft",
     "flexible_body",

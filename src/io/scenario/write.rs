@@ -412,6 +412,12 @@ fn elements(spec: &ModelSpec) -> Vec<X> {
         }
         out.push(x);
     }
+    for c in &spec.couplings {
+        out.push(super::couplings::write_coupling(c));
+    }
+    for b in &spec.ball_bearings {
+        out.push(super::couplings::write_ball_bearing(b));
+    }
     for g in &spec.gear_meshes {
         out.push(super::write_pending::gear_mesh(g));
     }

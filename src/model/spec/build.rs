@@ -408,6 +408,16 @@ impl ModelSpec {
                     .with_kind("coupling_joint"),
             );
         }
+        for s in &self.couplings {
+            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
+            super::coupling::add_coupling(&mut b, s, &a, &c)?;
+        }
+        for s in &self.ball_bearings {
+            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
+            // the spin is free: the chock model locks it like a bearing's
+            locks.push((s.name.clone(), a.clone(), c.clone(), 0));
+            super::coupling::add_ball_bearing(&mut b, s, &a, &c)?;
+        }
         for g in &self.gear_meshes {
             super::build_elements::gear_mesh(&mut b, &fr, self, g)?;
         }

@@ -115,7 +115,7 @@ impl<'a> Names<'a> {
         }
     }
 
-    fn pair(&self, kind: &'static str, item: &str, parent: &str, child: &str) -> R {
+    pub(super) fn pair(&self, kind: &'static str, item: &str, parent: &str, child: &str) -> R {
         self.body(kind, item, parent, true)?;
         self.body(kind, item, child, true)?;
         if parent == child {
@@ -228,6 +228,7 @@ impl ModelSpec {
         for c in &self.coupling_joints {
             self.check_coupling(&n, c)?;
         }
+        self.check_couplings(&n)?;
         for g in &self.gear_meshes {
             self.check_gear_mesh(&n, g)?;
         }
@@ -279,7 +280,15 @@ impl ModelSpec {
     }
 
     fn register_elements<'a>(&'a self, n: &mut Names<'a>) -> R {
-        let groups: [(&'static str, Vec<&'a str>); 11] = [
+        let groups: [(&'static str, Vec<&'a str>); 13] = [
+            (
+                "coupling",
+                self.couplings.iter().map(|x| x.name.as_str()).collect(),
+            ),
+            (
+                "ball_bearing",
+                self.ball_bearings.iter().map(|x| x.name.as_str()).collect(),
+            ),
             (
                 "joint",
                 self.joints.iter().map(|x| x.name.as_str()).collect(),

@@ -1,0 +1,29 @@
+<?xml version="1.0"?>
+<!-- a disc coupling whose force-deflection table has one row -->
+<robot name="bad">
+  <link name="drive">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1e-3" ixy="0" ixz="0" iyy="6e-4" iyz="0" izz="6e-4"/>
+    </inertial>
+  </link>
+  <joint name="drive_pose" type="floating">
+    <parent link="ground"/>
+    <child link="drive"/>
+    <origin xyz="0 0 0"/>
+  </joint>
+  <link name="stern">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1e-3" ixy="0" ixz="0" iyy="6e-4" iyz="0" izz="6e-4"/>
+    </inertial>
+  </link>
+  <joint name="stern_pose" type="floating">
+    <parent link="ground"/>
+    <child link="stern"/>
+    <origin xyz="0.02 0 0"/>
+  </joint>
+  <coupling name="C" type="disc" parent="drive" child="stern" torsional_stiffness="1e6"> <!-- error -->
+    <point deflection="1 mm" force="1 kN"/>
+  </coupling>
+</robot>

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<!-- a coupling to a link that does not exist -->
+<robot name="bad">
+  <link name="drive">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1e-3" ixy="0" ixz="0" iyy="6e-4" iyz="0" izz="6e-4"/>
+    </inertial>
+  </link>
+  <joint name="drive_pose" type="floating">
+    <parent link="ground"/>
+    <child link="drive"/>
+    <origin xyz="0 0 0"/>
+  </joint>
+  <link name="stern">
+    <inertial>
+      <mass value="1"/>
+      <inertia ixx="1e-3" ixy="0" ixz="0" iyy="6e-4" iyz="0" izz="6e-4"/>
+    </inertial>
+  </link>
+  <joint name="stern_pose" type="floating">
+    <parent link="ground"/>
+    <child link="stern"/>
+    <origin xyz="0.02 0 0"/>
+  </joint>
+  <coupling name="C" type="flange" parent="drive" child="propeller"/> <!-- error -->
+</robot>
