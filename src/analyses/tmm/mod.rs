@@ -44,6 +44,7 @@
 //! ```
 
 mod check;
+pub mod from_spec;
 pub mod matrices;
 mod propagate;
 pub mod reference;

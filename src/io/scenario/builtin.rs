@@ -19,6 +19,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../../scenarios/torsional_chain.urdf"),
     ),
     (
+        "uuv_shaft",
+        include_str!("../../../scenarios/uuv_shaft.urdf"),
+    ),
+    (
         "chocked_block",
         include_str!("../../../scenarios/chocked_block.urdf"),
     ),

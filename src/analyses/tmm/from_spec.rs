@@ -1,0 +1,361 @@
+//! The torsional transfer-matrix chain of a scenario's shaft line ([`torsional_chain`]).
+//!
+//! How a [`ModelSpec`] maps to a chain (seed 000, "Transfer Matrices": lumped inertias
+//! joined by in-line springs, Fig. 19):
+//! - **Stations** are the bodies, grouped where they are joined rigidly (fixed joints and
+//!   flange couplings, seed 000 Fig. 21: a flange transmits everything). A station's
+//!   inertia is the sum of its bodies' polar inertias about the global X axis through each
+//!   centre of mass (the shaft line runs along X, as in every reference model).
+//! - **In-line springs** between stations: quill shafts (`G Ip / L`, damping `beta G Ip / L`
+//!   from the stiffness-proportional damping time; massless, as in the multibody model,
+//!   unless `split_mass`, then a distributed shaft field carrying the tube's inertia),
+//!   torsional springs, bushings without a free spin about x (their `rx` entries), and every
+//!   coupling except a flange with its torsion at rest
+//!   ([`CouplingKindSpec::torsion_at_rest`]: a fluid coupling's tables at speed 0, a gear
+//!   coupling's backlash ignored).
+//! - **To ground**: a prescribed speed holds the angle of its body in a linear vibration
+//!   analysis (a rigid support, reference-uuv.md "Torsional model": "a prescribed speed
+//!   fixes the angle history of that section"), as does a fixed joint to ground; springs to
+//!   ground become grounded springs; revolute joints, bearings, ball bearings, mounts and
+//!   coupling joints carry no torsion and are left out.
+//! - The stations joined by springs must form **one open chain** (each station with at
+//!   most two neighbours, connected). Gear meshes (geared branches) and flexible bodies are
+//!   not mapped: the call fails with [`SpecChainError::Unsupported`] naming the element.
+//!
+//! ```
+//! use driveline::analyses::tmm::from_spec::torsional_chain;
+//! use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration};
+//! use driveline::io::scenario::Scenario;
+//! let sc = Scenario::open("torsional_chain").unwrap();
+//! let line = torsional_chain(&sc.spec).unwrap();
+//! assert_eq!(line.stations.len(), 10);
+//! let fv = free_vibration(&line.chain, &FreeVibrationOptions::up_to(200.0)).unwrap();
+//! assert!(fv.check.unwrap().passed);
+//! ```
+
+use super::{Boundary, Chain, Field, Motion, Point, Spring};
+use crate::model::spec::*;
+use nalgebra::{Matrix3, Vector3};
+use std::collections::HashMap;
+
+/// Why a spec has no torsional chain.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpecChainError {
+    /// An element the mapping does not handle.
+    #[error("{kind} '{name}': {why}")]
+    Unsupported {
+        /// element kind
+        kind: &'static str,
+        /// its name
+        name: String,
+        /// why
+        why: String,
+    },
+    /// The torsional elements do not form a single open chain.
+    #[error("not a single torsional chain: {0}")]
+    NotAChain(String),
+    /// The spec is invalid.
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+}
+
+/// A scenario's torsional chain and how its stations relate to the scenario's names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpecChain {
+    /// The chain (free ends, supports where angles are held).
+    pub chain: Chain,
+    /// Station names in chain order (the first body of each rigid group).
+    pub stations: Vec<String>,
+    /// Bodies of each station.
+    pub bodies: Vec<Vec<String>>,
+    /// Polar inertia of each station (kg m^2).
+    pub inertias: Vec<f64>,
+    /// Stations whose angle is held (prescribed speed or fixed to ground).
+    pub held: Vec<String>,
+    /// The springs between consecutive stations: `(element names, k N m/rad, c N m s/rad)`.
+    pub springs: Vec<(Vec<String>, f64, f64)>,
+}
+
+/// Union-find over body indices.
+struct Groups(Vec<usize>);
+
+impl Groups {
+    fn find(&mut self, i: usize) -> usize {
+        let mut r = i;
+        while self.0[r] != r {
+            r = self.0[r];
+        }
+        self.0[i] = r;
+        r
+    }
+    fn join(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            self.0[ra.max(rb)] = ra.min(rb);
+        }
+    }
+}
+
+/// An elastic connection between two bodies (or a body and ground).
+struct Edge {
+    name: String,
+    a: String,
+    b: String,
+    k: f64,
+    c: f64,
+    /// distributed inertia of a split-mass quill shaft: (length, GJ, rho Ip)
+    field: Option<(f64, f64, f64)>,
+}
+
+fn polar(outer: f64, inner: f64) -> f64 {
+    std::f64::consts::PI * (outer.powi(4) - inner.powi(4)) / 32.0
+}
+
+/// Polar inertia of `body` about the global X axis through its centre of mass.
+fn inertia_x(spec: &ModelSpec, body: &BodySpec) -> Result<f64, SpecError> {
+    let mp = spec.mass_properties(body)?;
+    let r: Matrix3<f64> = body
+        .pose
+        .isometry()
+        .rotation
+        .to_rotation_matrix()
+        .into_inner();
+    let x = Vector3::x();
+    Ok(x.dot(&(r * mp.inertia * r.transpose() * x)))
+}
+
+/// The torsional chain of `spec` (see the module documentation for the mapping).
+pub fn torsional_chain(spec: &ModelSpec) -> Result<SpecChain, SpecChainError> {
+    spec.validate()?;
+    if let Some(g) = spec.gear_meshes.first() {
+        return Err(SpecChainError::Unsupported {
+            kind: "gear_mesh",
+            name: g.name.clone(),
+            why: "a geared system is a branched chain; build it with tmm::Branch (the \
+                  scenario mapping handles single shaft lines)"
+                .into(),
+        });
+    }
+    if let Some(f) = spec.flexible_bodies.first() {
+        return Err(SpecChainError::Unsupported {
+            kind: "flexible_body",
+            name: f.name.clone(),
+            why: "flexible bodies are not mapped to transfer matrices; describe the shaft as \
+                  links joined by quill shafts"
+                .into(),
+        });
+    }
+    let idx: HashMap<&str, usize> = spec
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (b.name.as_str(), i))
+        .collect();
+    let nb = spec.bodies.len();
+    if nb == 0 {
+        return Err(SpecChainError::NotAChain(
+            "the scenario has no bodies".into(),
+        ));
+    }
+    let mut groups = Groups((0..nb).collect());
+    let mut held_bodies: Vec<usize> = Vec::new();
+    // rigid connections
+    let mut rigid = |a: &str, b: &str, held: &mut Vec<usize>| match (idx.get(a), idx.get(b)) {
+        (Some(&i), Some(&j)) => groups.join(i, j),
+        (Some(&i), None) | (None, Some(&i)) => held.push(i),
+        (None, None) => {}
+    };
+    for j in spec.joints.iter().filter(|j| j.kind == JointKind::Fixed) {
+        rigid(&j.parent, &j.child, &mut held_bodies);
+    }
+    for c in &spec.couplings {
+        if c.kind == CouplingKindSpec::Flange {
+            rigid(&c.parent, &c.child, &mut held_bodies);
+        }
+    }
+    for p in &spec.prescribed_speeds {
+        rigid(&p.parent, &p.child, &mut held_bodies);
+    }
+    // elastic connections
+    let mut edges: Vec<Edge> = Vec::new();
+    let edge = |name: &str, a: &str, b: &str, k: f64, c: f64| Edge {
+        name: name.into(),
+        a: a.into(),
+        b: b.into(),
+        k,
+        c,
+        field: None,
+    };
+    for q in &spec.quill_shafts {
+        let gj = q.shear_modulus * polar(q.outer_diameter, q.inner_diameter);
+        let k = gj / q.length;
+        let mut e = edge(&q.name, &q.parent, &q.child, k, q.damping_time * k);
+        if q.split_mass {
+            e.field = Some((
+                q.length,
+                gj,
+                q.density * polar(q.outer_diameter, q.inner_diameter),
+            ));
+        }
+        edges.push(e);
+    }
+    for s in &spec.torsional_springs {
+        edges.push(edge(&s.name, &s.parent, &s.child, s.stiffness, s.damping));
+    }
+    for s in &spec.bushings {
+        if s.free_spin != Some(AxisSpec::X) {
+            let (k, c) = (s.stiffness.entries()[3][3], s.damping.entries()[3][3]);
+            if k != 0.0 || c != 0.0 {
+                edges.push(edge(&s.name, &s.parent, &s.child, k, c));
+            }
+        }
+    }
+    for c in &spec.couplings {
+        if let Some((k, d)) = c.kind.torsion_at_rest() {
+            if k == 0.0 && d == 0.0 {
+                continue; // a pure release transmits no torque
+            }
+            edges.push(edge(&c.name, &c.parent, &c.child, k, d));
+        }
+    }
+    // stations: the rigid groups
+    let roots: Vec<usize> = (0..nb).map(|i| groups.find(i)).collect();
+    let mut order: Vec<usize> = roots.clone();
+    order.sort();
+    order.dedup();
+    let station_of = |body: &str| -> Option<usize> {
+        idx.get(body)
+            .map(|&i| order.binary_search(&roots[i]).expect("root is a group"))
+    };
+    let ns = order.len();
+    let mut inertia = vec![0.0; ns];
+    let mut bodies: Vec<Vec<String>> = vec![Vec::new(); ns];
+    let mut x_pos = vec![f64::INFINITY; ns];
+    for b in &spec.bodies {
+        let s = station_of(&b.name).expect("a body");
+        inertia[s] += inertia_x(spec, b)?;
+        bodies[s].push(b.name.clone());
+        x_pos[s] = x_pos[s].min(b.pose.xyz[0]);
+    }
+    let mut held = vec![false; ns];
+    for &i in &held_bodies {
+        held[station_of(&spec.bodies[i].name).expect("a body")] = true;
+    }
+    // springs between stations (parallel ones summed) and to ground
+    let mut between: HashMap<(usize, usize), (Vec<String>, f64, f64, Option<(f64, f64, f64)>)> =
+        HashMap::new();
+    let mut grounded: Vec<(usize, Spring)> = Vec::new();
+    for e in &edges {
+        match (station_of(&e.a), station_of(&e.b)) {
+            (Some(i), Some(j)) if i == j => {} // inside a rigid group: no deformation
+            (Some(i), Some(j)) => {
+                let key = (i.min(j), i.max(j));
+                let slot = between
+                    .entry(key)
+                    .or_insert_with(|| (Vec::new(), 0.0, 0.0, None));
+                if e.field.is_some() && (slot.3.is_some() || !slot.0.is_empty()) {
+                    return Err(SpecChainError::Unsupported {
+                        kind: "quill_shaft",
+                        name: e.name.clone(),
+                        why: "a split-mass quill shaft in parallel with another element".into(),
+                    });
+                }
+                slot.0.push(e.name.clone());
+                slot.1 += e.k;
+                slot.2 += e.c;
+                if e.field.is_some() {
+                    slot.3 = e.field;
+                }
+            }
+            (Some(i), None) | (None, Some(i)) => {
+                grounded.push((i, Spring::damped(e.k, e.c)));
+            }
+            (None, None) => {}
+        }
+    }
+    // the stations joined by springs must form one path
+    let mut nbrs: Vec<Vec<usize>> = vec![Vec::new(); ns];
+    for &(i, j) in between.keys() {
+        nbrs[i].push(j);
+        nbrs[j].push(i);
+    }
+    if let Some(s) = (0..ns).find(|&s| nbrs[s].len() > 2) {
+        return Err(SpecChainError::NotAChain(format!(
+            "station '{}' is joined elastically to {} others (a branched system)",
+            bodies[s][0],
+            nbrs[s].len()
+        )));
+    }
+    let ends: Vec<usize> = (0..ns).filter(|&s| nbrs[s].len() < 2).collect();
+    if ends.is_empty() {
+        return Err(SpecChainError::NotAChain(
+            "the torsional springs form a closed loop".into(),
+        ));
+    }
+    let start = *ends
+        .iter()
+        .min_by(|a, b| x_pos[**a].total_cmp(&x_pos[**b]))
+        .expect("an end");
+    let mut path = vec![start];
+    let mut prev = usize::MAX;
+    let mut cur = start;
+    while let Some(&next) = nbrs[cur].iter().find(|&&n| n != prev) {
+        prev = cur;
+        cur = next;
+        path.push(cur);
+    }
+    if path.len() != ns {
+        let missing: Vec<&str> = (0..ns)
+            .filter(|s| !path.contains(s))
+            .map(|s| bodies[s][0].as_str())
+            .collect();
+        return Err(SpecChainError::NotAChain(format!(
+            "{} bodies are not joined torsionally to the line starting at '{}' (e.g. '{}')",
+            missing.len(),
+            bodies[start][0],
+            missing[0]
+        )));
+    }
+    let mut chain = Chain::new(Motion::Torsional, Boundary::Free);
+    let mut springs = Vec::new();
+    for (n, &s) in path.iter().enumerate() {
+        chain = chain.point(Point::Inertia(inertia[s]));
+        if held[s] {
+            chain = chain.point(Point::Support { offset: 0.0 });
+        }
+        for (_, sp) in grounded.iter().filter(|(g, _)| *g == s) {
+            chain = chain.point(Point::Ground(*sp));
+        }
+        chain = chain.station(&bodies[s][0]);
+        if let Some(&t) = path.get(n + 1) {
+            let (names, k, c, field) = between[&(s.min(t), s.max(t))].clone();
+            chain = match field {
+                Some((length, gj, ipl)) => {
+                    // stiffness-proportional damping enters the field as a loss factor would
+                    // at one frequency only: the distributed field stays undamped
+                    chain.field(Field::Shaft {
+                        length,
+                        gj,
+                        inertia_per_length: ipl,
+                    })
+                }
+                None => chain.point(Point::Series(Spring::damped(k, c))),
+            };
+            springs.push((names, k, c));
+        }
+    }
+    let stations: Vec<String> = path.iter().map(|&s| bodies[s][0].clone()).collect();
+    Ok(SpecChain {
+        chain: chain.end(Boundary::Free),
+        held: path
+            .iter()
+            .filter(|&&s| held[s])
+            .map(|&s| bodies[s][0].clone())
+            .collect(),
+        inertias: path.iter().map(|&s| inertia[s]).collect(),
+        bodies: path.iter().map(|&s| bodies[s].clone()).collect(),
+        springs,
+        stations,
+    })
+}
