@@ -359,3 +359,314 @@ pub fn torsional_chain(spec: &ModelSpec) -> Result<SpecChain, SpecChainError> {
         stations,
     })
 }
+
+/// Does any element other than flexible body `line`'s interfaces connect `body`?
+pub(crate) fn connected_elsewhere(spec: &ModelSpec, body: &str, line: &str) -> bool {
+    let two = |p: &str, c: &str| p == body || c == body;
+    spec.joints.iter().any(|j| two(&j.parent, &j.child))
+        || spec.bushings.iter().any(|e| two(&e.parent, &e.child))
+        || spec.bearings.iter().any(|e| two(&e.parent, &e.child))
+        || spec
+            .torsional_springs
+            .iter()
+            .any(|e| two(&e.parent, &e.child))
+        || spec
+            .prescribed_speeds
+            .iter()
+            .any(|e| two(&e.parent, &e.child))
+        || spec.couplings.iter().any(|e| two(&e.parent, &e.child))
+        || spec.ball_bearings.iter().any(|e| two(&e.parent, &e.child))
+        || spec
+            .coupling_joints
+            .iter()
+            .any(|e| two(&e.parent, &e.child))
+        || spec.quill_shafts.iter().any(|e| two(&e.parent, &e.child))
+        || spec.mounts.iter().any(|m| m.body == body)
+        || spec
+            .gear_meshes
+            .iter()
+            .any(|g| g.pinion == body || g.gear == body || g.carrier == body)
+        || spec
+            .flexible_bodies
+            .iter()
+            .filter(|f| f.name != line)
+            .any(|f| f.interfaces.iter().any(|i| i.body == body))
+}
+
+/// What sits at a station of a flexible body's line.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum LineEvent {
+    /// a rigid bearing support (lateral)
+    Support(String),
+    /// a lumped mass: name, mass, polar inertia, diametral inertia
+    Lumped(String, f64, f64, f64),
+    /// an interface to a body that belongs to the rest of the train: the line alone is
+    /// held in torsion there (the convention of `fe::reference::add_supports`)
+    Held(String),
+}
+
+/// A flexible body's beam line, read for the 1D analyses: the segments (station from, to,
+/// outer, inner, material) and the events at stations, sorted.
+pub(crate) struct LineView<'a> {
+    pub flex: &'a FlexibleBodySpec,
+    pub segments: Vec<&'a SegmentSpec>,
+    pub events: Vec<(f64, LineEvent)>,
+}
+
+pub(crate) fn line_view<'a>(
+    spec: &'a ModelSpec,
+    name: &str,
+) -> Result<LineView<'a>, SpecChainError> {
+    spec.validate()?;
+    let f = spec
+        .flexible_bodies
+        .iter()
+        .find(|f| f.name == name)
+        .ok_or_else(|| {
+            let names: Vec<&str> = spec
+                .flexible_bodies
+                .iter()
+                .map(|f| f.name.as_str())
+                .collect();
+            SpecChainError::NotAChain(format!(
+                "no flexible body '{name}' (flexible bodies: {})",
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            ))
+        })?;
+    let FlexModelSpec::BeamLine {
+        segments,
+        point_masses,
+    } = &f.model
+    else {
+        return Err(SpecChainError::Unsupported {
+            kind: "flexible_body",
+            name: f.name.clone(),
+            why: "an imported FE model has no beam-line description to map".into(),
+        });
+    };
+    let mut events: Vec<(f64, LineEvent)> = Vec::new();
+    for s in &f.supports {
+        events.push((s.station, LineEvent::Support(s.name.clone())));
+    }
+    for p in point_masses {
+        events.push((
+            p.station,
+            LineEvent::Lumped(p.name.clone(), p.mass, p.polar_inertia, p.diametral_inertia),
+        ));
+    }
+    for i in &f.interfaces {
+        if connected_elsewhere(spec, &i.body, &f.name) {
+            events.push((i.station, LineEvent::Held(i.name.clone())));
+        } else {
+            let b = spec
+                .bodies
+                .iter()
+                .find(|b| b.name == i.body)
+                .expect("validated reference");
+            let mp = spec.mass_properties(b)?;
+            // inertia in the line's axes: the body's link frame rotated into the line frame
+            let r = (f.origin.isometry().rotation.inverse() * b.pose.isometry().rotation)
+                .to_rotation_matrix()
+                .into_inner();
+            let j = r * mp.inertia * r.transpose();
+            events.push((
+                i.station,
+                LineEvent::Lumped(i.name.clone(), mp.mass, j[(0, 0)], j[(1, 1)]),
+            ));
+        }
+    }
+    events.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(LineView {
+        flex: f,
+        segments: segments.iter().collect(),
+        events,
+    })
+}
+
+/// The transfer-matrix chain of flexible body `name`'s beam line alone (torsional or
+/// bending in one plane): its segments as uniform fields (shaft in torsion, Timoshenko in
+/// bending), point masses and the bodies attached only to it (a propeller) lumped at their
+/// stations, its supports as rigid lateral supports in bending, and in torsion the angle
+/// held at interfaces to bodies of the rest of the train (the line-alone convention of
+/// [`crate::fe::reference::add_supports`]: "the gearbox holds the spin angle"). Both ends
+/// are otherwise free.
+///
+/// ```
+/// use driveline::analyses::tmm::from_spec::line_chain;
+/// use driveline::analyses::tmm::{FreeVibrationOptions, Motion, free_vibration};
+/// use driveline::io::scenario::Scenario;
+/// let sc = Scenario::open("hard_mounted").unwrap();
+/// let line = line_chain(&sc.spec, "shaft_line", Motion::Torsional).unwrap();
+/// assert_eq!(line.held, vec!["flange".to_string()]);
+/// let fv = free_vibration(&line.chain, &FreeVibrationOptions::up_to(20.0)).unwrap();
+/// assert!(fv.frequencies_hz()[0] > 1.0);
+/// ```
+pub fn line_chain(
+    spec: &ModelSpec,
+    name: &str,
+    motion: Motion,
+) -> Result<SpecChain, SpecChainError> {
+    if motion == Motion::Axial {
+        return Err(SpecChainError::NotAChain(
+            "axial chains of a line are not mapped (torsional or bending)".into(),
+        ));
+    }
+    let v = line_view(spec, name)?;
+    let bad = |e: crate::fe::FeError| SpecChainError::Unsupported {
+        kind: "flexible_body",
+        name: name.into(),
+        why: e.to_string(),
+    };
+    let mut chain = Chain::new(motion, Boundary::Free);
+    let mut stations = Vec::new();
+    let mut inertias = Vec::new();
+    let mut held = Vec::new();
+    let mut ev = v.events.iter().peekable();
+    let mut emit = |chain: Chain, e: &LineEvent| -> Chain {
+        match e {
+            LineEvent::Support(n) => {
+                stations.push(n.clone());
+                if motion == Motion::Bending {
+                    chain.point(Point::Support { offset: 0.0 }).station(n)
+                } else {
+                    chain.station(n)
+                }
+            }
+            LineEvent::Held(n) => {
+                stations.push(n.clone());
+                if motion == Motion::Torsional {
+                    held.push(n.clone());
+                    chain.point(Point::Support { offset: 0.0 }).station(n)
+                } else {
+                    chain.station(n)
+                }
+            }
+            LineEvent::Lumped(n, m, jp, jd) => {
+                stations.push(n.clone());
+                if motion == Motion::Torsional {
+                    inertias.push(*jp);
+                    chain.point(Point::Inertia(*jp)).station(n)
+                } else {
+                    inertias.push(*jd);
+                    chain
+                        .point(Point::Mass(*m))
+                        .point(Point::Inertia(*jd))
+                        .station(n)
+                }
+            }
+        }
+    };
+    let eps = 1e-9;
+    for seg in &v.segments {
+        let sec = if seg.inner_diameter > 0.0 {
+            crate::fe::Section::hollow_circle(seg.outer_diameter, seg.inner_diameter)
+        } else {
+            crate::fe::Section::solid_circle(seg.outer_diameter)
+        }
+        .map_err(bad)?;
+        let mat = crate::fe::Material::new(seg.youngs_modulus, seg.shear_modulus, seg.density)
+            .map_err(bad)?;
+        let mut s = seg.x_start;
+        loop {
+            while let Some((x, e)) = ev.peek() {
+                if *x <= s + eps * (1.0 + s.abs()) {
+                    chain = emit(chain, e);
+                    ev.next();
+                } else {
+                    break;
+                }
+            }
+            let next = ev
+                .peek()
+                .map(|(x, _)| *x)
+                .filter(|x| *x < seg.x_end - eps * (1.0 + seg.x_end.abs()))
+                .unwrap_or(seg.x_end);
+            if next <= s {
+                break;
+            }
+            chain = match motion {
+                Motion::Bending => {
+                    chain.field(Field::timoshenko(next - s, &sec, &mat).map_err(bad)?)
+                }
+                _ => chain.field(Field::shaft(next - s, &sec, &mat)),
+            };
+            s = next;
+            if s >= seg.x_end {
+                break;
+            }
+        }
+    }
+    for (_, e) in ev {
+        chain = emit(chain, e);
+    }
+    Ok(SpecChain {
+        chain: chain.end(Boundary::Free),
+        stations,
+        bodies: Vec::new(),
+        inertias,
+        held,
+        springs: Vec::new(),
+    })
+}
+
+/// Standard gravity (m/s^2) used by [`alignment_line`] when the scenario has none (the
+/// alignment is a self-weight calculation).
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// The alignment model ([`crate::analyses::alignment::ShaftLine`]) of flexible body
+/// `name`'s beam line: its segments at their global X stations (one material), its supports
+/// as rigid bearings with zero offsets, its point masses and the bodies attached only to it
+/// (a propeller) as weights; interfaces to the rest of the train carry no lateral load (the
+/// line-alone convention, as in [`line_chain`]). Gravity is the scenario's magnitude, or
+/// [`STANDARD_GRAVITY`] when the scenario has none. For the reference gearbox scenarios
+/// this is [`crate::analyses::alignment::reference_line`].
+pub fn alignment_line(
+    spec: &ModelSpec,
+    name: &str,
+) -> Result<crate::analyses::alignment::ShaftLine, SpecChainError> {
+    use crate::analyses::alignment::{Bearing, ShaftLine};
+    let v = line_view(spec, name)?;
+    let iso = v.flex.origin.isometry();
+    let gx = |s: f64| (iso * nalgebra::Point3::new(s, 0.0, 0.0)).x;
+    let first = v.segments[0];
+    if let Some(s) = v.segments.iter().find(|s| {
+        (s.youngs_modulus, s.shear_modulus, s.density)
+            != (first.youngs_modulus, first.shear_modulus, first.density)
+    }) {
+        return Err(SpecChainError::Unsupported {
+            kind: "flexible_body",
+            name: name.into(),
+            why: format!(
+                "the alignment line has one material; segment {}..{} m differs from the first",
+                s.x_start, s.x_end
+            ),
+        });
+    }
+    let material =
+        crate::fe::Material::new(first.youngs_modulus, first.shear_modulus, first.density)
+            .map_err(|e| SpecChainError::Unsupported {
+                kind: "flexible_body",
+                name: name.into(),
+                why: e.to_string(),
+            })?;
+    let mut line = ShaftLine::new(gx(first.x_start), material);
+    let g = nalgebra::Vector3::from(spec.gravity).norm();
+    line.gravity = if g > 0.0 { g } else { STANDARD_GRAVITY };
+    for s in &v.segments {
+        line.segment(gx(s.x_end), s.outer_diameter, s.inner_diameter);
+    }
+    for (x, e) in &v.events {
+        match e {
+            LineEvent::Support(n) => line.bearings.push(Bearing::rigid(n, gx(*x))),
+            LineEvent::Lumped(n, m, _, _) => {
+                line.weights.push((n.clone(), gx(*x), m * line.gravity))
+            }
+            LineEvent::Held(_) => {}
+        }
+    }
+    Ok(line)
+}

@@ -6,11 +6,14 @@
 //! human-readable table, or with `--json` one JSON document on stdout (stable keys, SI
 //! units, the scenario's names); errors go to stderr with a non-zero exit code.
 
+pub mod align;
 pub mod check;
 pub mod compare;
 pub mod run;
 pub mod steady;
 pub mod summary;
+pub mod sweep;
+pub mod tmm;
 pub mod transient;
 
 use crate::io::scenario::{BUILTIN, ScenarioError};
@@ -31,6 +34,8 @@ Commands:
   driveline steady SCENARIO [--json]           direct steady state
   driveline run SCENARIO [--json] [--out DIR]  time integration, settled and averaged
   driveline check SCENARIO [--json]            validate and summarise a scenario
+  driveline tmm | align | sweep SCENARIO ...   transfer-matrix modes, shaft alignment,
+                                               coupling stiffness x speed sweep (--shard, --merge)
 
 SCENARIO is a file path or a built-in scenario name.";
 
@@ -54,6 +59,12 @@ pub enum Command {
     Steady(steady::SteadyArgs),
     /// Two scenarios side by side (default: the reference hard-mounted vs resilient).
     Compare(compare::CompareArgs),
+    /// Transfer-matrix free vibration of the scenario's shaft line (seed 000).
+    Tmm(tmm::TmmArgs),
+    /// Shaft alignment of a beam line: reactions, influence coefficients, lines.
+    Align(align::AlignArgs),
+    /// Parameter x speed sweep of the torsional chain (shardable, mergeable).
+    Sweep(sweep::SweepArgs),
 }
 
 impl Command {
@@ -64,6 +75,9 @@ impl Command {
             Command::Run(a) => run::execute(a),
             Command::Steady(a) => steady::execute(a),
             Command::Compare(a) => compare::execute(a),
+            Command::Tmm(a) => tmm::execute(a),
+            Command::Align(a) => align::execute(a),
+            Command::Sweep(a) => sweep::execute(a),
         }
     }
 }
