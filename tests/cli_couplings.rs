@@ -184,6 +184,68 @@ fn align_reference_line_matches_the_library() {
     let _ = std::fs::remove_dir_all(&d);
 }
 
+/// The UUV shaft of links and quill shafts against the same line written directly from
+/// `reference-uuv.md` (the seven segments with the coupling gap closed, the hubs as weights
+/// at their nodes, the coupling a moment release with its 2e3 N m/rad bending spring, the
+/// four bearings rigid): the scenario mapping (slices, beams, ball bearings) must give
+/// the same reactions; and equilibrium: the reactions carry the whole weight.
+#[test]
+fn align_uuv_quill_line_matches_the_reference_line() {
+    use driveline::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
+    use driveline::fe::Material;
+    let v = json(&["align", "uuv_shaft", "--json"]);
+    let gap = uuv::STERN_HUB_X - uuv::DRIVE_HUB_X;
+    let mut l = ShaftLine::new(
+        0.0,
+        Material::new(uuv::YOUNGS_MODULUS, uuv::SHEAR_MODULUS, uuv::DENSITY).unwrap(),
+    );
+    for s in uuv::segments() {
+        let shift = if s.shaft == uuv::Shaft::Stern {
+            gap
+        } else {
+            0.0
+        };
+        l.segment(s.x_to - shift, s.diameter, 0.0);
+    }
+    for (i, &x) in uuv::BEARING_X.iter().enumerate() {
+        let shift = if i >= 2 { gap } else { 0.0 };
+        l.bearings
+            .push(Bearing::rigid(&format!("bearing{}", i + 1), x - shift));
+    }
+    for h in uuv::hubs() {
+        l.weights
+            .push((h.name.into(), uuv::DRIVE_HUB_X, h.mass() * 9.81));
+    }
+    l.couplings.push(Coupling {
+        name: "coupling".into(),
+        x: uuv::DRIVE_HUB_X,
+        kind: CouplingKind::Gear {
+            bending_stiffness: uuv::COUPLING_OTHER_STIFFNESS.2,
+            mancuso: None,
+        },
+    });
+    let want = l.solve(Condition::Cold).unwrap();
+    let r = v["vertical"]["reactions"].as_array().unwrap();
+    let mut worst = 0.0f64;
+    for (i, (got, w)) in r.iter().zip(&want.vertical.reactions).enumerate() {
+        assert_eq!(got["x_m"].as_f64().unwrap(), uuv::BEARING_X[i]);
+        worst = worst.max((got["reaction_n"].as_f64().unwrap() / w.reaction - 1.0).abs());
+    }
+    let sum: f64 = r.iter().map(|b| b["reaction_n"].as_f64().unwrap()).sum();
+    let weight = uuv::mass_properties().total_mass * 9.81;
+    let e_sum = (sum / weight - 1.0).abs();
+    eprintln!(
+        "align uuv_shaft: reactions {:?} N vs the reference line, worst rel {worst:.1e}; sum {sum:.6} N vs weight {weight:.6} N, rel {e_sum:.1e}",
+        r.iter()
+            .map(|b| b["reaction_n"].as_f64().unwrap())
+            .collect::<Vec<_>>()
+    );
+    // the same beams split at more stations, the same weights: round-off in the transfer
+    // matrices over 48 fields
+    assert!(worst < 1e-9, "{worst}");
+    assert!(e_sum < 1e-12, "{e_sum}");
+}
+
 const SWEEP: [&str; 14] = [
     "sweep",
     "uuv_shaft",
@@ -296,7 +358,10 @@ fn bad_input_exits_1_with_a_clear_message() {
         &["tmm", "uuv_shaft", "--motion", "bending"],
         "--motion bending needs --line",
     );
-    fails(&["align", "uuv_shaft"], "no flexible body");
+    fails(
+        &["align", "torsional_chain"],
+        "no quill shafts to make a line of",
+    );
     fails(
         &[
             "sweep",

@@ -6,7 +6,10 @@
 //!
 //! The line is a flexible body's beam line ([`from_spec::alignment_line`]): its segments,
 //! its supports as rigid bearings, point masses and bodies hung only on it (the propeller)
-//! as weights; `--line` picks the flexible body when the scenario has several.
+//! as weights; `--line` picks the flexible body when the scenario has several. A scenario
+//! without flexible bodies is aligned as its line of links and quill shafts
+//! ([`from_spec::quill_alignment_line`]: the UUV shaft; couplings as moment releases with
+//! their bending spring, ball bearings as rigid bearings; x reported in scenario X).
 
 use super::tmm::chain_error;
 use super::{CliError, print_json};
@@ -36,24 +39,20 @@ pub struct AlignArgs {
     pub out: Option<PathBuf>,
 }
 
-/// The alignment of a scenario's line: `(line name, report)`.
+/// The alignment of a scenario's line: `(line name, report in scenario X, gravity)`.
+/// A flexible body's beam line (`--line`, or the only flexible body), else the line of
+/// links and quill shafts ([`from_spec::quill_alignment_line`]).
 pub fn align(
     sc: &Scenario,
     line: Option<&str>,
     hot: bool,
 ) -> Result<(String, AlignmentReport, f64), CliError> {
+    let cond = if hot { Condition::Hot } else { Condition::Cold };
     let name = match line {
-        Some(n) => n.to_string(),
+        Some(n) => Some(n.to_string()),
         None => match sc.spec.flexible_bodies.as_slice() {
-            [f] => f.name.clone(),
-            [] => {
-                return Err(chain_error(
-                    sc,
-                    SpecChainError::NotAChain(
-                        "align needs a beam line and the scenario has no flexible body".into(),
-                    ),
-                ));
-            }
+            [f] => Some(f.name.clone()),
+            [] => None,
             many => {
                 return Err(CliError::Solve(format!(
                     "{}: several flexible bodies ({}): choose one with --line",
@@ -66,12 +65,40 @@ pub fn align(
             }
         },
     };
-    let l = from_spec::alignment_line(&sc.spec, &name).map_err(|e| chain_error(sc, e))?;
-    let cond = if hot { Condition::Hot } else { Condition::Cold };
-    let r = l
-        .solve(cond)
-        .map_err(|e| CliError::Solve(format!("{}: alignment of '{name}': {e}", sc.file)))?;
-    Ok((name, r, l.gravity))
+    let solve = |l: &crate::analyses::alignment::ShaftLine, what: &str| {
+        l.solve(cond)
+            .map_err(|e| CliError::Solve(format!("{}: alignment of {what}: {e}", sc.file)))
+    };
+    match name {
+        Some(name) => {
+            let l = from_spec::alignment_line(&sc.spec, &name).map_err(|e| chain_error(sc, e))?;
+            let r = solve(&l, &format!("'{name}'"))?;
+            Ok((name, r, l.gravity))
+        }
+        None => {
+            let q = from_spec::quill_alignment_line(&sc.spec).map_err(|e| {
+                chain_error(
+                    sc,
+                    match e {
+                        SpecChainError::NotAChain(m) => SpecChainError::NotAChain(format!(
+                            "align needs a beam line (no flexible body) or links joined by quill shafts: {m}"
+                        )),
+                        e => e,
+                    },
+                )
+            })?;
+            let mut r = solve(&q.line, "the quill-shaft line")?;
+            for p in [&mut r.vertical, &mut r.horizontal] {
+                for b in &mut p.reactions {
+                    b.x = q.scenario_x(b.x);
+                }
+                for pt in &mut p.line {
+                    pt.x = q.scenario_x(pt.x);
+                }
+            }
+            Ok(("quill_shafts".into(), r, q.line.gravity))
+        }
+    }
 }
 
 fn plane_json(p: &PlaneSolution) -> serde_json::Value {
