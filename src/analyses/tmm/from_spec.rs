@@ -77,6 +77,10 @@ pub struct SpecChain {
     pub springs: Vec<(Vec<String>, f64, f64)>,
 }
 
+/// Elements between two stations: names, summed stiffness and damping, and the field of a
+/// split-mass quill shaft `(length, GJ, rho Ip)`.
+type Between = (Vec<String>, f64, f64, Option<(f64, f64, f64)>);
+
 /// Union-find over body indices.
 struct Groups(Vec<usize>);
 
@@ -243,8 +247,7 @@ pub fn torsional_chain(spec: &ModelSpec) -> Result<SpecChain, SpecChainError> {
         held[station_of(&spec.bodies[i].name).expect("a body")] = true;
     }
     // springs between stations (parallel ones summed) and to ground
-    let mut between: HashMap<(usize, usize), (Vec<String>, f64, f64, Option<(f64, f64, f64)>)> =
-        HashMap::new();
+    let mut between: HashMap<(usize, usize), Between> = HashMap::new();
     let mut grounded: Vec<(usize, Spring)> = Vec::new();
     for e in &edges {
         match (station_of(&e.a), station_of(&e.b)) {

@@ -407,7 +407,7 @@ pub fn execute(a: &SweepArgs) -> Result<(), CliError> {
             }
             None => Vec::new(),
         };
-        if let Some(s) = speeds_rpm.iter().find(|s| !(**s > 0.0)) {
+        if let Some(s) = speeds_rpm.iter().find(|s| !s.is_finite() || **s <= 0.0) {
             return Err(bad(format!("--speeds: {s} rpm must be > 0")));
         }
         let orders = a
@@ -551,7 +551,7 @@ fn write_out(dir: &Path, doc: &SweepDoc) -> Result<(), CliError> {
     if !d.speeds_rpm.is_empty() {
         for &n in &d.orders {
             let mut chart = Chart::new(
-                &format!("twist amplitude, order {n}"),
+                format!("twist amplitude, order {n}"),
                 "speed (rpm)",
                 "amplitude (deg)",
             );
