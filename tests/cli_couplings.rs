@@ -62,7 +62,22 @@ fn freqs(v: &Value) -> Vec<f64> {
 
 #[test]
 fn tmm_uuv_shaft_matches_the_exact_continuum() {
-    let v = json(&["tmm", "uuv_shaft", "--modes", "3", "--json"]);
+    let d = tmp("tmm");
+    let v = json(&[
+        "tmm",
+        "uuv_shaft",
+        "--modes",
+        "3",
+        "--json",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    for f in ["modes.csv", "mode_shapes.svg", "mode_shapes.png"] {
+        assert!(d.join(f).is_file(), "{f}");
+    }
+    let csv = std::fs::read_to_string(d.join("modes.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4);
+    let _ = std::fs::remove_dir_all(&d);
     assert_eq!(v["motion"], "torsional");
     assert_eq!(v["held"][0], "journal1");
     assert_eq!(v["stations"].as_array().unwrap().len(), 48);
@@ -265,8 +280,9 @@ const SWEEP: [&str; 14] = [
 
 #[test]
 fn sweep_values_against_the_modal_fe_and_shards_merge_bitwise() {
+    let dw = tmp("sweep_whole");
     let mut whole_args = SWEEP.to_vec();
-    whole_args.push("--json");
+    whole_args.extend(["--json", "--out", dw.to_str().unwrap()]);
     let whole = run(&whole_args);
     assert!(
         whole.status.success(),
@@ -276,6 +292,18 @@ fn sweep_values_against_the_modal_fe_and_shards_merge_bitwise() {
     let v: Value = serde_json::from_slice(&whole.stdout).unwrap();
     let pts = v["points"].as_array().unwrap();
     assert_eq!(pts.len(), 2 * 3 * 2);
+    for f in [
+        "sweep.json",
+        "frequencies.svg",
+        "amplitude_order1.png",
+        "amplitude_order2.svg",
+    ] {
+        assert!(dw.join(f).is_file(), "{f}");
+    }
+    let file: Value =
+        serde_json::from_str(&std::fs::read_to_string(dw.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(file, v);
+    let _ = std::fs::remove_dir_all(&dw);
     // natural frequencies: the same chain as `tmm` (the scenario's k is this value); the
     // search bands differ (2 modes here, 1 there), so the bisection tolerance 1e-13 decides
     let t = json(&["tmm", "uuv_shaft", "--modes", "1", "--json"]);
