@@ -1,7 +1,7 @@
 //! `<coupling>` (every type) and `<ball_bearing>` (library and explicit geometry) in a
 //! scenario: read with units, round trip through XML and JSON to an equal spec, compile to
 //! the element types, and behave like the elements built directly (static stiffness
-//! against the element's own law, the Hertz bearing against `BallBearing::solve_static`).
+//! against Hooke's law, the Hertz bearing against `BallBearing::solve_static`).
 
 use driveline::elements::bearing::hertz_ball::{Arrangement, BallBearing};
 use driveline::io::scenario::Scenario;
@@ -179,4 +179,51 @@ fn elastomeric_coupling_twists_by_torque_over_stiffness() {
     eprintln!("elastomeric coupling: twist {twist:.6e} rad vs T/k {exact:.6e}, rel. error {e:.1e}");
     // the twist is 1e-6 rad: the geometric nonlinearity is O(phi^2) ~ 1e-12
     assert!(e < 1e-8, "{e}");
+}
+
+/// A shaft on a `<ball_bearing>` with explicit geometry (Table 1 bearing #2 with a 5 um
+/// preload, so the radial stiffness is finite at the centre and Newton starts there)
+/// under a 1 kN radial load: the multibody static deflection equals the bearing model's own
+/// static solution (`BallBearing::solve_radial_axial`, an independent Newton on the per-ball
+/// equilibrium). A bushing holds the axial, spin and tilt directions, which carry no load
+/// by symmetry (the preloaded deep-groove bearing is stiffless there to first order).
+#[test]
+fn ball_bearing_from_the_scenario_deflects_like_the_bearing_model() {
+    let xml = r#"<robot name="journal">
+  <link name="shaft"><inertial><mass value="2"/><inertia ixx="1e-3" ixy="0" ixz="0" iyy="5e-3" iyz="0" izz="5e-3"/></inertial></link>
+  <joint name="shaft_pose" type="floating"><parent link="ground"/><child link="shaft"/><origin xyz="0 0 0"/></joint>
+  <ball_bearing name="B" parent="ground" child="shaft" pitch_diameter="69.014 mm" ball_count="20"
+                ball_diameter="5.82 mm" inner_groove_radius="3.026 mm" outer_groove_radius="3.085 mm"
+                radial_clearance="-0.005 mm"/>
+  <bushing name="hold" parent="ground" child="shaft"><stiffness x="1e7" rx="1e4" ry="1e4" rz="1e4"/></bushing>
+  <load name="F" type="constant" link="shaft" force="0 1000 0"/>
+</robot>"#;
+    let sc = Scenario::from_xml(xml, "journal", None).unwrap_or_else(|e| panic!("{e}"));
+    let model = sc.compile().unwrap();
+    let mut st = State::initial(&model);
+    solve_static(
+        &model,
+        &mut st,
+        StaticOptions {
+            max_iterations: 100,
+            abs_tol: 1e-15,
+        },
+    )
+    .unwrap();
+    let dy = model.element_output("B", "dy_m", &st).unwrap();
+    let BallBearingSource::Geometry(g) = &sc.spec.ball_bearings[0].source else {
+        panic!()
+    };
+    let want = BallBearing::new(*g)
+        .unwrap()
+        .solve_radial_axial(1000.0, 0.0)
+        .unwrap()
+        .displacement[1];
+    let e = (dy / want - 1.0).abs();
+    eprintln!(
+        "ball bearing from the scenario, 1 kN radial: dy {dy:.9e} m vs solve_static {want:.9e} m, rel {e:.1e}"
+    );
+    // both Newton solutions converge to round-off; the element reads the deflection in
+    // the housing frame exactly (no tilt, no axial motion under this load)
+    assert!(e < 1e-9, "{e}");
 }
