@@ -4,7 +4,9 @@
 pub mod alignment;
 pub mod signals;
 pub mod suspension;
+pub mod suspension_full;
 pub mod sweep;
+pub mod synthesis;
 pub mod tmm;
 pub mod torsional;
 pub mod uuv;

@@ -1,0 +1,713 @@
+//! The suspended gearbox in the full model (issue 6, part 5c; seed 002 section 6): the
+//! paper's eight-isolator layout read from and written into a scenario, the mass
+//! properties of the suspended assembly, and the six suspension modes of the full model
+//! (flexible shaft line, gears, couplings, isolators) side by side with the closed form
+//! (seed 002 eq. 1, uncoupled) and the coupled 6x6 rigid-body model.
+//!
+//! # What is compared
+//! - **closed form**: [`SuspensionDesign::uncoupled_frequencies`] with the mass and the
+//!   diagonal inertia of the suspended assembly about its centre of mass and the design's
+//!   positions as the paper uses them (relative to the gearbox CM);
+//! - **coupled 6x6**: [`crate::analyses::suspension::undamped_modes`] of the same assembly
+//!   on the eight isolators at their true positions relative to the assembly's CM (the
+//!   off-diagonal couplings eq. 1 leaves out are included);
+//! - **full model**: the undamped modes of the whole train linearised about its direct
+//!   steady state ([`crate::solvers::linearize`], [`crate::solvers::modal`]); a mode is a
+//!   suspension mode when the isolators hold most of its strain energy. Each is paired with
+//!   the 6x6 mode of largest MAC of the case's rigid motion (mass-weighted with the 6x6
+//!   mass matrix).
+//!
+//! The suspended assembly is the case plus every body held by a bearing on it (the rotors
+//! of the gearbox): at suspension frequencies (5-100 Hz) the 1e9 N/m gearbox bearings are
+//! rigid, so the rotors move with the case laterally; about their spin axes the rotors are
+//! only held by the meshes and the line, so their polar inertia is counted once with the
+//! case (the rigid-lock assumption) — one of the things the full model does better.
+//!
+//! ```no_run
+//! use driveline::analyses::suspension_full::{SuspensionStudy, suspension_comparison};
+//! use driveline::reference_models::ReferenceGearbox;
+//! let spec = ReferenceGearbox::resilient().spec();
+//! let c = suspension_comparison(&spec, &SuspensionStudy::default()).unwrap();
+//! for (i, m) in c.full.iter().enumerate() {
+//!     println!("{}: closed {:.2} Hz, 6x6 {:.2} Hz, full {:.2} Hz ({:.0} % in the isolators)",
+//!         m.direction, c.closed_form_hz[i], c.coupled[m.coupled_index].frequency_hz,
+//!         m.frequency_hz, 100.0 * m.isolator_energy);
+//! }
+//! ```
+
+use crate::analyses::suspension::{
+    self, Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError,
+};
+use crate::model::Model;
+use crate::model::spec::{ModelSpec, MountDampingSpec, MountSpec};
+use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
+use crate::solvers::modal::{ModalMethod, ModalOptions, modes};
+use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::state::State;
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use serde::Serialize;
+
+/// Direction labels of the closed-form frequencies, in [`SuspensionDesign::uncoupled_frequencies`]
+/// order.
+pub const DIRECTIONS: [&str; 6] = ["X", "Y", "Z", "RX", "RY", "RZ"];
+
+/// Errors of the full-model suspension analyses; each names the item at fault.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SuspensionFullError {
+    /// The scenario has no body of that name.
+    #[error("no body '{0}' in the scenario (the suspended case)")]
+    NoBody(String),
+    /// The mounts of the case do not follow seed 002's eight-isolator layout.
+    #[error(
+        "mount '{mount}' on '{body}': {why} (seed 002 section 6 layout: six vertical isolators at (+/-x_A | 0, +/-y_A, z_A), two axial at (x_B, +/-y_B, z_B), one K_a and K_r)"
+    )]
+    Layout {
+        /// The body.
+        body: String,
+        /// The mount (or `"*"` for the set).
+        mount: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// Building or compiling the model failed.
+    #[error("model '{scenario}': {why}")]
+    Model {
+        /// Scenario name.
+        scenario: String,
+        /// The build or compile error.
+        why: String,
+    },
+    /// The direct steady state failed.
+    #[error("model '{scenario}': steady state failed: {why}")]
+    Steady {
+        /// Scenario name.
+        scenario: String,
+        /// The solver error.
+        why: String,
+    },
+    /// Linearisation or modes failed.
+    #[error("model '{scenario}': {source}")]
+    Linear {
+        /// Scenario name.
+        scenario: String,
+        /// The error.
+        source: LinearError,
+    },
+    /// The 6x6 analyses failed.
+    #[error(transparent)]
+    Suspension(#[from] SuspensionError),
+    /// Fewer than six full-model modes could be paired with the six 6x6 modes.
+    #[error(
+        "model '{scenario}': only {found} of the six 6x6 suspension modes have a full-model mode with case-motion MAC >= {min_mac}"
+    )]
+    TooFewModes {
+        /// Scenario name.
+        scenario: String,
+        /// How many were paired.
+        found: usize,
+        /// The MAC required.
+        min_mac: f64,
+    },
+}
+
+/// Which slot of the layout a mount fills: the index into [`SuspensionDesign::isolators`].
+fn slot_of(p: [f64; 3], axis: [f64; 3]) -> Option<usize> {
+    let tol = 1e-9;
+    let along = |i: usize| (axis[i].abs() - 1.0).abs() < tol;
+    if along(2) {
+        // order of `isolators`: x in [x_A, 0, -x_A], y in [y_A, -y_A]
+        let xi = if p[0] > tol {
+            0
+        } else if p[0] < -tol {
+            2
+        } else {
+            1
+        };
+        let yi = if p[1] > 0.0 { 0 } else { 1 };
+        Some(xi * 2 + yi)
+    } else if along(0) {
+        Some(if p[1] > 0.0 { 6 } else { 7 })
+    } else {
+        None
+    }
+}
+
+/// The design and the mount names of the case's eight isolators, in
+/// [`SuspensionDesign::isolators`] order.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MountLayout {
+    /// The suspended body.
+    pub body: String,
+    /// The design the mounts describe.
+    pub design: SuspensionDesign,
+    /// Mount names by slot.
+    pub names: [String; 8],
+    /// Damping time `D / K` of the mounts (s).
+    pub damping_time: f64,
+}
+
+/// Read the eight isolators of `body` in `spec` as a [`SuspensionDesign`]; errors name the
+/// mount that does not fit the layout (positions to 1e-6 m, stiffnesses to 1e-9 relative).
+pub fn read_layout(spec: &ModelSpec, body: &str) -> Result<MountLayout, SuspensionFullError> {
+    let b = spec
+        .bodies
+        .iter()
+        .find(|b| b.name == body)
+        .ok_or_else(|| SuspensionFullError::NoBody(body.into()))?;
+    let bad = |mount: &str, why: String| SuspensionFullError::Layout {
+        body: body.into(),
+        mount: mount.into(),
+        why,
+    };
+    if b.pose.rpy.iter().any(|a| *a != 0.0) {
+        return Err(bad(
+            "*",
+            "the body's link frame must be aligned with the global axes".into(),
+        ));
+    }
+    let mounts: Vec<&MountSpec> = spec.mounts.iter().filter(|m| m.body == body).collect();
+    if mounts.len() != 8 {
+        return Err(bad(
+            "*",
+            format!("{} mounts found, the layout has 8", mounts.len()),
+        ));
+    }
+    let mut slots: [Option<&MountSpec>; 8] = [None; 8];
+    for m in &mounts {
+        let s = slot_of(m.position, m.axis)
+            .ok_or_else(|| bad(&m.name, format!("axis {:?} is neither z nor x", m.axis)))?;
+        if let Some(o) = slots[s] {
+            return Err(bad(
+                &m.name,
+                format!("takes the same place in the layout as '{}'", o.name),
+            ));
+        }
+        slots[s] = Some(m);
+    }
+    let m: Vec<&MountSpec> = slots
+        .iter()
+        .map(|s| s.expect("8 distinct slots of 8"))
+        .collect();
+    let design = SuspensionDesign {
+        k_a: m[0].axial_stiffness,
+        k_r: m[0].radial_stiffness,
+        x_a: m[0].position[0],
+        y_a: m[0].position[1],
+        z_a: m[0].position[2],
+        x_b: m[6].position[0],
+        y_b: m[6].position[1],
+        z_b: m[6].position[2],
+    };
+    let damping_time = match &m[0].damping {
+        MountDampingSpec::Time(t) => *t,
+        // coefficients: the equivalent damping time of the axial direction (the 6x6
+        // damping is then exact for the axial and approximate for the radial direction)
+        MountDampingSpec::Coefficients { axial, .. } if design.k_a > 0.0 => axial / design.k_a,
+        MountDampingSpec::Coefficients { .. } => 0.0,
+    };
+    let want = design.isolators(damping_time)?;
+    for (mm, iso) in m.iter().zip(&want) {
+        let dp = (Vector3::from(mm.position) - Vector3::from(iso.position)).norm();
+        if dp > 1e-6 {
+            return Err(bad(
+                &mm.name,
+                format!(
+                    "position {:?} does not match the layout's {:?}",
+                    mm.position, iso.position
+                ),
+            ));
+        }
+        let rel = |a: f64, b: f64| (a - b).abs() > 1e-9 * b.abs().max(1.0);
+        if rel(mm.axial_stiffness, design.k_a) || rel(mm.radial_stiffness, design.k_r) {
+            return Err(bad(
+                &mm.name,
+                "all isolators must share one K_a and one K_r".into(),
+            ));
+        }
+    }
+    Ok(MountLayout {
+        body: body.into(),
+        design,
+        names: std::array::from_fn(|i| m[i].name.clone()),
+        damping_time,
+    })
+}
+
+/// A copy of `spec` with the mounts of `layout` moved and re-stiffened to design `d`
+/// (names, damping law and chocking kept): the resilient model of a candidate design.
+pub fn with_design(
+    spec: &ModelSpec,
+    layout: &MountLayout,
+    d: &SuspensionDesign,
+) -> Result<ModelSpec, SuspensionFullError> {
+    let isos = d.isolators(layout.damping_time)?;
+    let mut s = spec.clone();
+    for (name, iso) in layout.names.iter().zip(&isos) {
+        let m = s
+            .mounts
+            .iter_mut()
+            .find(|m| &m.name == name)
+            .ok_or_else(|| SuspensionFullError::Layout {
+                body: layout.body.clone(),
+                mount: name.clone(),
+                why: "not in the scenario".into(),
+            })?;
+        m.position = iso.position;
+        m.axis = iso.axis;
+        m.axial_stiffness = iso.k_axial;
+        m.radial_stiffness = iso.k_radial;
+    }
+    Ok(s)
+}
+
+/// Mass properties of the suspended assembly (global axes).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AssemblyInertia {
+    /// Bodies included (the case first).
+    pub bodies: Vec<String>,
+    /// Total mass (kg).
+    pub mass: f64,
+    /// Centre of mass (m), global.
+    pub centre_of_mass: [f64; 3],
+    /// Inertia about the CM, global axes (kg m^2), row-major.
+    pub inertia: [[f64; 3]; 3],
+}
+
+impl AssemblyInertia {
+    /// As a [`RigidBodyInertia`].
+    pub fn rigid_body(&self) -> Result<RigidBodyInertia, SuspensionError> {
+        RigidBodyInertia::new(self.mass, Matrix3::from_fn(|i, j| self.inertia[i][j]))
+    }
+    /// `[Jxx, Jyy, Jzz]`.
+    pub fn diagonal(&self) -> [f64; 3] {
+        [self.inertia[0][0], self.inertia[1][1], self.inertia[2][2]]
+    }
+}
+
+/// The case and every body a bearing joins to it, with their mass properties combined
+/// about the common CM (parallel axes), from the compiled model at `state`.
+pub fn assembly_inertia(
+    spec: &ModelSpec,
+    model: &Model,
+    state: &State,
+    body: &str,
+) -> Result<AssemblyInertia, SuspensionFullError> {
+    let mut names = vec![body.to_string()];
+    for b in &spec.bearings {
+        let other = if b.parent == body {
+            &b.child
+        } else if b.child == body {
+            &b.parent
+        } else {
+            continue;
+        };
+        if !names.contains(other) && model.bodies().iter().any(|x| &x.name == other) {
+            names.push(other.clone());
+        }
+    }
+    let mut parts = Vec::new();
+    for n in &names {
+        let info = model
+            .bodies()
+            .iter()
+            .find(|b| &b.name == n)
+            .ok_or_else(|| SuspensionFullError::NoBody(n.clone()))?;
+        let node = &model.nodes()[info.node.index()];
+        let pose = &state.rigid[node.config_offset];
+        let r = pose.orientation.to_rotation_matrix();
+        let j = r.matrix() * info.inertia * r.matrix().transpose();
+        parts.push((info.mass, pose.position, j));
+    }
+    let mass: f64 = parts.iter().map(|p| p.0).sum();
+    let cm = parts.iter().map(|p| p.1 * p.0).sum::<Vector3<f64>>() / mass;
+    let mut j = Matrix3::zeros();
+    for (m, p, jb) in &parts {
+        let d = p - cm;
+        j += jb + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * *m;
+    }
+    Ok(AssemblyInertia {
+        bodies: names,
+        mass,
+        centre_of_mass: cm.into(),
+        inertia: std::array::from_fn(|i| std::array::from_fn(|k| j[(i, k)])),
+    })
+}
+
+/// Options of [`suspension_comparison`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct SuspensionStudy {
+    /// The suspended body.
+    pub body: String,
+    /// Smallest MAC of a full-model mode's case motion with the 6x6 mode it is paired with.
+    pub min_mac: f64,
+    /// Compute the full-model modes (the expensive part); `false` gives closed form and 6x6
+    /// only.
+    pub full_model: bool,
+}
+
+impl Default for SuspensionStudy {
+    fn default() -> Self {
+        Self {
+            body: "case".into(),
+            // one half: the case moves mostly as in that 6x6 mode (MAC is a squared cosine)
+            min_mac: 0.5,
+            full_model: true,
+        }
+    }
+}
+
+/// One coupled 6x6 mode.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CoupledMode {
+    /// Natural frequency (Hz).
+    pub frequency_hz: f64,
+    /// Dominant direction of its kinetic energy (`X` ... `RZ`).
+    pub direction: &'static str,
+    /// Kinetic-energy shares by direction, `[X, Y, Z, RX, RY, RZ]`.
+    pub shares: [f64; 6],
+    /// Mass-normalised shape about the assembly CM, `[ux, uy, uz, rx, ry, rz]`.
+    pub shape: [f64; 6],
+}
+
+/// One suspension mode of the full model.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FullSuspensionMode {
+    /// Natural frequency (Hz).
+    pub frequency_hz: f64,
+    /// Share of the mode's strain energy in the isolators.
+    pub isolator_energy: f64,
+    /// Share of the kinetic energy in the suspended assembly's bodies.
+    pub assembly_kinetic_energy: f64,
+    /// The paired 6x6 mode (index into [`SuspensionComparison::coupled`]).
+    pub coupled_index: usize,
+    /// MAC of the case's rigid motion with that 6x6 mode.
+    pub mac: f64,
+    /// Kinetic energy the assembly would have moving rigidly with the case, as a share of
+    /// the mode's kinetic energy (`x^T M6 x` for the unit-modal-mass shape).
+    pub rigid_share: f64,
+    /// Its dominant direction (that of the paired 6x6 mode).
+    pub direction: &'static str,
+    /// Index of the mode among all full-model modes (ascending frequency).
+    pub mode_index: usize,
+}
+
+/// The three models of the suspension side by side.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SuspensionComparison {
+    /// Scenario name.
+    pub scenario: String,
+    /// The design the scenario's mounts describe.
+    pub layout: MountLayout,
+    /// The suspended assembly.
+    pub assembly: AssemblyInertia,
+    /// Seed 002 eq. 1 with the assembly's mass and diagonal inertia, `[X, Y, Z, RX, RY, RZ]` (Hz).
+    pub closed_form_hz: [f64; 6],
+    /// The coupled 6x6 modes, ascending.
+    pub coupled: Vec<CoupledMode>,
+    /// The six suspension modes of the full model, ascending (empty without `full_model`).
+    pub full: Vec<FullSuspensionMode>,
+}
+
+impl SuspensionComparison {
+    /// Highest closed-form frequency (Hz): the paper's objective.
+    pub fn closed_form_max(&self) -> f64 {
+        self.closed_form_hz.iter().copied().fold(0.0, f64::max)
+    }
+    /// Highest coupled 6x6 frequency (Hz).
+    pub fn coupled_max(&self) -> f64 {
+        self.coupled
+            .iter()
+            .map(|m| m.frequency_hz)
+            .fold(0.0, f64::max)
+    }
+    /// Highest full-model suspension frequency (Hz; NaN without the full model).
+    pub fn full_max(&self) -> f64 {
+        self.full
+            .iter()
+            .map(|m| m.frequency_hz)
+            .fold(f64::NAN, f64::max)
+    }
+
+    /// Text table: closed form per direction, 6x6 and full model per mode.
+    pub fn table(&self) -> String {
+        let a = &self.assembly;
+        let mut s = format!(
+            "suspension of '{}' in '{}' ({} bodies, {:.0} kg, CM [{:.3}, {:.3}, {:.3}] m, Jxx {:.4e}, Jyy {:.4e}, Jzz {:.4e} kg m^2)\n",
+            self.layout.body,
+            self.scenario,
+            a.bodies.len(),
+            a.mass,
+            a.centre_of_mass[0],
+            a.centre_of_mass[1],
+            a.centre_of_mass[2],
+            a.inertia[0][0],
+            a.inertia[1][1],
+            a.inertia[2][2]
+        );
+        s += "  closed form (seed 002 eq. 1, uncoupled):";
+        for (d, f) in DIRECTIONS.iter().zip(self.closed_form_hz) {
+            s += &format!("  f_{d} {f:.2}");
+        }
+        s += " Hz\n";
+        s += &format!(
+            "  {:>4} {:>10} {:>6} {:>10} {:>10} {:>7} {:>9}\n",
+            "mode", "6x6 Hz", "dir", "closed Hz", "full Hz", "MAC", "isolators"
+        );
+        for (i, c) in self.coupled.iter().enumerate() {
+            let closed = DIRECTIONS
+                .iter()
+                .position(|d| *d == c.direction)
+                .map(|k| self.closed_form_hz[k])
+                .unwrap_or(f64::NAN);
+            let full = self.full.iter().find(|m| m.coupled_index == i);
+            s += &format!(
+                "  {:>4} {:>10.3} {:>6} {:>10.3} {:>10} {:>7} {:>9}\n",
+                i + 1,
+                c.frequency_hz,
+                c.direction,
+                closed,
+                full.map(|m| format!("{:.3}", m.frequency_hz))
+                    .unwrap_or("-".into()),
+                full.map(|m| format!("{:.3}", m.mac)).unwrap_or("-".into()),
+                full.map(|m| format!("{:.1} %", 100.0 * m.isolator_energy))
+                    .unwrap_or("-".into()),
+            );
+        }
+        s
+    }
+}
+
+/// Kinetic-energy shares by direction of a 6x6 shape (`phi_i (M phi)_i / phi^T M phi`).
+fn shares(m: &Matrix6<f64>, phi: &Vector6<f64>) -> [f64; 6] {
+    let mp = m * phi;
+    let tot = phi.dot(&mp);
+    std::array::from_fn(|i| if tot > 0.0 { phi[i] * mp[i] / tot } else { 0.0 })
+}
+
+fn dominant(sh: &[f64; 6]) -> &'static str {
+    let i = (0..6).max_by(|a, b| sh[*a].total_cmp(&sh[*b])).unwrap_or(0);
+    DIRECTIONS[i]
+}
+
+/// The isolators of `layout` at their positions relative to the assembly CM.
+pub fn isolators_about(
+    spec: &ModelSpec,
+    layout: &MountLayout,
+    assembly: &AssemblyInertia,
+) -> Result<Vec<Isolator>, SuspensionFullError> {
+    let b = spec
+        .bodies
+        .iter()
+        .find(|b| b.name == layout.body)
+        .ok_or_else(|| SuspensionFullError::NoBody(layout.body.clone()))?;
+    let origin = Vector3::from(b.pose.xyz);
+    let cm = Vector3::from(assembly.centre_of_mass);
+    layout
+        .design
+        .isolators(layout.damping_time)?
+        .into_iter()
+        .map(|mut iso| {
+            iso.position = (Vector3::from(iso.position) + origin - cm).into();
+            Ok(iso)
+        })
+        .collect()
+}
+
+/// Closed form, coupled 6x6 and (optionally) full-model suspension modes of the resilient
+/// scenario `spec`, all about its direct steady state (see the module docs).
+pub fn suspension_comparison(
+    spec: &ModelSpec,
+    study: &SuspensionStudy,
+) -> Result<SuspensionComparison, SuspensionFullError> {
+    let name = spec.name.clone();
+    let layout = read_layout(spec, &study.body)?;
+    let model_err = |e: String| SuspensionFullError::Model {
+        scenario: name.clone(),
+        why: e,
+    };
+    let model = spec
+        .to_builder()
+        .map_err(|e| model_err(e.to_string()))?
+        .compile()
+        .map_err(|e| model_err(e.to_string()))?;
+    let mut state = State::initial(&model);
+    solve_steady(&model, &mut state, SteadyOptions::default()).map_err(|e| {
+        SuspensionFullError::Steady {
+            scenario: name.clone(),
+            why: e.to_string(),
+        }
+    })?;
+    let assembly = assembly_inertia(spec, &model, &state, &study.body)?;
+    compare_solved(spec, &layout, &assembly, Some((&model, &state)), study)
+}
+
+/// [`suspension_comparison`] for a model already solved (`solved`: the compiled `spec`
+/// and its direct steady state; `None`: closed form and 6x6 only), with the assembly's
+/// mass properties given (they do not depend on the mounts).
+pub fn compare_solved(
+    spec: &ModelSpec,
+    layout: &MountLayout,
+    assembly: &AssemblyInertia,
+    solved: Option<(&Model, &State)>,
+    study: &SuspensionStudy,
+) -> Result<SuspensionComparison, SuspensionFullError> {
+    let name = spec.name.clone();
+    let body = assembly.rigid_body()?;
+    let closed_form_hz = layout
+        .design
+        .uncoupled_frequencies(assembly.mass, assembly.diagonal())?;
+    let isos = isolators_about(spec, layout, assembly)?;
+    let mm = body.mass_matrix();
+    let coupled: Vec<CoupledMode> = suspension::undamped_modes(&isos, &body)?
+        .into_iter()
+        .map(|m| {
+            let sh = shares(&mm, &m.shape);
+            CoupledMode {
+                frequency_hz: m.frequency_hz,
+                direction: dominant(&sh),
+                shares: sh,
+                shape: m.shape.into(),
+            }
+        })
+        .collect();
+    let mut full = Vec::new();
+    if let (true, Some((model, state))) = (study.full_model, solved) {
+        full = full_modes(model, state, assembly, &coupled, &mm, study, &name)?;
+    }
+    Ok(SuspensionComparison {
+        scenario: name,
+        layout: layout.clone(),
+        assembly: assembly.clone(),
+        closed_form_hz,
+        coupled,
+        full,
+    })
+}
+
+fn full_modes(
+    model: &Model,
+    state: &State,
+    assembly: &AssemblyInertia,
+    coupled: &[CoupledMode],
+    mm: &Matrix6<f64>,
+    study: &SuspensionStudy,
+    name: &str,
+) -> Result<Vec<FullSuspensionMode>, SuspensionFullError> {
+    let lin_err = |e: LinearError| SuspensionFullError::Linear {
+        scenario: name.into(),
+        source: e,
+    };
+    let lin = linearize(model, state, &LinearizeOptions::default()).map_err(lin_err)?;
+    // Undamped modes: the paper's frequencies are undamped natural frequencies, and the
+    // isolator damping (1e-3 s) shifts them by under 0.1 % (zeta ~ pi f 1e-3).
+    let set = modes(
+        &lin,
+        &ModalOptions {
+            method: ModalMethod::Undamped,
+            // suspension modes sit below 10 x the highest 6x6 mode (the line stiffens the
+            // case tilts severalfold); energies are needed to find them
+            max_frequency_hz: Some(
+                10.0 * coupled.iter().map(|c| c.frequency_hz).fold(1.0, f64::max),
+            ),
+            ..ModalOptions::default()
+        },
+    )
+    .map_err(lin_err)?;
+    let case = lin.dof_index(&study.body, 0).map_err(lin_err)?;
+    let case_pos = state.rigid[model.nodes()[model
+        .node_id(&study.body)
+        .ok_or_else(|| SuspensionFullError::NoBody(study.body.clone()))?
+        .index()]
+    .config_offset]
+        .position;
+    let lever = Vector3::from(assembly.centre_of_mass) - case_pos;
+    let phis: Vec<Vector6<f64>> = coupled.iter().map(|c| Vector6::from(c.shape)).collect();
+    // Every elastic mode: its isolator strain share, the assembly's kinetic share and the
+    // MAC of the case's rigid motion with each 6x6 mode.
+    struct Cand {
+        index: usize,
+        iso: f64,
+        ke: f64,
+        rigid: f64,
+        mac: [f64; 6],
+    }
+    let mut cands = Vec::new();
+    for (i, m) in set.modes.iter().enumerate() {
+        if m.kind == crate::solvers::modal::ModeKind::Rigid {
+            continue;
+        }
+        let iso: f64 = m
+            .strain_energy
+            .iter()
+            .filter(|e| e.kind == "isolator")
+            .map(|e| e.fraction)
+            .sum();
+        let ke: f64 = assembly.bodies.iter().map(|b| m.kinetic_fraction(b)).sum();
+        // the case's motion (real part of the undamped shape), moved to the assembly CM
+        let u = Vector3::new(m.shape[case].re, m.shape[case + 1].re, m.shape[case + 2].re);
+        let th = Vector3::new(
+            m.shape[case + 3].re,
+            m.shape[case + 4].re,
+            m.shape[case + 5].re,
+        );
+        let ucm = u + th.cross(&lever);
+        let x = Vector6::new(ucm[0], ucm[1], ucm[2], th[0], th[1], th[2]);
+        let xx = x.dot(&(mm * x));
+        let mac: [f64; 6] = std::array::from_fn(|k| {
+            let p = &phis[k];
+            let a = p.dot(&(mm * x));
+            let v = a * a / (p.dot(&(mm * p)) * xx);
+            if v.is_finite() { v } else { 0.0 }
+        });
+        cands.push(Cand {
+            index: i,
+            iso,
+            ke,
+            rigid: xx,
+            mac,
+        });
+    }
+    // Pair each 6x6 mode with one full-model mode, best pairs first, by the participation
+    // `MAC x rigid share = (phi_k^T M6 x)^2` (both unit modal mass): how much of the 6x6
+    // mode's rigid motion the full mode carries. MAC alone would also pick gear modes in
+    // which the case barely moves (its tiny motion can still be parallel to a 6x6 mode). Where the line stiffens a direction (the case
+    // tilts carry the bull gear and so the shaft line), the paired mode moves up and
+    // keeps little strain energy in the isolators: reported, not hidden.
+    let mut pairs: Vec<(f64, usize, usize)> = cands
+        .iter()
+        .enumerate()
+        .flat_map(|(c, x)| (0..6).map(move |k| (x.mac[k] * x.rigid, c, k)))
+        .collect();
+    pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let (mut used_c, mut used_k) = (vec![false; cands.len()], [false; 6]);
+    let mut out = Vec::new();
+    for (score, c, k) in pairs {
+        if used_c[c] || used_k[k] || cands[c].mac[k] < study.min_mac {
+            continue;
+        }
+        let _ = score;
+        used_c[c] = true;
+        used_k[k] = true;
+        let x = &cands[c];
+        out.push(FullSuspensionMode {
+            frequency_hz: set.modes[x.index].natural_frequency_hz,
+            isolator_energy: x.iso,
+            assembly_kinetic_energy: x.ke,
+            coupled_index: k,
+            mac: x.mac[k],
+            rigid_share: x.rigid,
+            direction: coupled[k].direction,
+            mode_index: x.index,
+        });
+    }
+    if out.len() < 6 {
+        return Err(SuspensionFullError::TooFewModes {
+            scenario: name.into(),
+            found: out.len(),
+            min_mac: study.min_mac,
+        });
+    }
+    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    Ok(out)
+}

@@ -1,0 +1,690 @@
+//! Synthesis of the gearbox suspension (issue 6, part 6; seed 002 section 6, Table 2,
+//! Table 3, Fig. 12): minimise the highest suspension frequency over the eight design
+//! variables `K_a, K_r, x_A, y_A, z_A, x_B, y_B, z_B` within the Table 2 bounds, subject to
+//! the coupling-joint misalignments within their limits and the bearing loads `R_TBz`,
+//! `R_GB1`, `R_GB2` within 85-115 % of the hard-mounted steady state, all evaluated on the
+//! full model with its direct steady state.
+//!
+//! # Method
+//! COBYLA (Powell's derivative-free linear approximations; the `cobyla` crate, constraints
+//! feasible where `c(x) >= 0`). The variables are scaled to `[0, 1]`: the stiffnesses on a
+//! log scale (their bounds span 3-4 decades), the positions linearly. Every constraint is
+//! normalised to O(1): misalignments as `1 - |d| / d_max` (two sides for the axial one),
+//! loads as `R / R_hard - 0.85` and `1.15 - R / R_hard`. The objective is the highest
+//! suspension frequency of the chosen model ([`Objective`]): the paper's closed form, the
+//! coupled 6x6 (default) or the full model.
+//!
+//! The iteration history lists every design that improved on the best feasible one so far
+//! (iteration 0 is the start), like Table 3; every evaluation is kept in
+//! [`SynthesisResult::evaluations`].
+//!
+//! ```no_run
+//! use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
+//! let r = synthesize_reference(&SynthesisOptions { objective: Objective::Coupled, ..Default::default() }).unwrap();
+//! print!("{}", r.table());
+//! assert!(r.optimum.feasible);
+//! ```
+
+use crate::analyses::suspension::{DESIGN_BOUNDS, DESIGN_VARIABLES, SuspensionDesign};
+use crate::analyses::suspension_full::{
+    AssemblyInertia, MountLayout, SuspensionFullError, SuspensionStudy, assembly_inertia,
+    compare_solved, read_layout, with_design,
+};
+use crate::io::report::SteadyStateReport;
+use crate::model::spec::{GROUND, JointSpec, ModelSpec};
+use crate::reference_models::ReferenceGearbox;
+use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::state::State;
+use serde::Serialize;
+use std::cell::RefCell;
+
+/// Which suspension frequencies the objective takes the highest of.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// Seed 002 eq. 1, uncoupled (the paper's objective).
+    ClosedForm,
+    /// The coupled 6x6 rigid-body modes of the assembly on its isolators.
+    #[default]
+    Coupled,
+    /// The six suspension modes of the full model (see
+    /// [`crate::analyses::suspension_full`]).
+    Full,
+}
+
+impl Objective {
+    /// `closed`, `coupled` or `full`.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Objective::ClosedForm => "closed",
+            Objective::Coupled => "coupled",
+            Objective::Full => "full",
+        }
+    }
+}
+
+/// Errors of the synthesis.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SynthesisError {
+    /// The scenario or a model evaluation failed.
+    #[error(transparent)]
+    Suspension(#[from] SuspensionFullError),
+    /// The hard-mounted reference lacks a bearing whose load is constrained.
+    #[error(
+        "bearing '{0}' is not in the hard-mounted reference (needed for the 85-115 % load constraint)"
+    )]
+    MissingBearing(String),
+    /// The hard-mounted load is zero, so a percentage band means nothing.
+    #[error("bearing '{0}' carries no load in the hard-mounted reference")]
+    ZeroLoad(String),
+    /// Invalid options.
+    #[error("invalid synthesis option: {0}")]
+    InvalidOption(String),
+    /// The starting design already fails to evaluate.
+    #[error("the starting design cannot be evaluated: {0}")]
+    Start(String),
+}
+
+/// Options of the synthesis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SynthesisOptions {
+    /// The objective.
+    pub objective: Objective,
+    /// Largest number of model evaluations.
+    pub max_evaluations: usize,
+    /// Initial step of the scaled variables (COBYLA's `rhobeg`).
+    pub rho_begin: f64,
+    /// Relative change of the objective at which COBYLA stops.
+    pub ftol_rel: f64,
+    /// Allowed band of the constrained bearing loads relative to the hard-mounted state.
+    pub load_band: (f64, f64),
+    /// The suspended body.
+    pub body: String,
+    /// A constraint whose normalised value is below this at the optimum is active.
+    pub active_tolerance: f64,
+}
+
+impl Default for SynthesisOptions {
+    fn default() -> Self {
+        Self {
+            objective: Objective::Coupled,
+            max_evaluations: 300,
+            // a tenth of each scaled range: large enough to see the constraints' slopes,
+            // small enough not to leave the region where the start is feasible
+            rho_begin: 0.1,
+            ftol_rel: 1e-6,
+            // seed 002 Table 2
+            load_band: (0.85, 1.15),
+            body: "case".into(),
+            // 1 % of a constraint's range (loads: 1 % of R_hard; misalignments 1 % of the limit)
+            active_tolerance: 1e-2,
+        }
+    }
+}
+
+/// One constraint at a design (feasible where `value >= 0`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConstraintValue {
+    /// e.g. `CJ_R dy`, `GB1 load (upper)`.
+    pub name: String,
+    /// Normalised value (`>= 0` feasible).
+    pub value: f64,
+    /// The constrained quantity (m, rad, or load ratio).
+    pub quantity: f64,
+    /// Its allowed range.
+    pub range: (f64, f64),
+}
+
+/// One evaluated design.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// Evaluation number (0: the start).
+    pub number: usize,
+    /// The design.
+    pub design: SuspensionDesign,
+    /// The six frequencies of the objective's model (Hz): `[X, Y, Z, RX, RY, RZ]` for the
+    /// closed form, ascending for the coupled and full models.
+    pub frequencies_hz: Vec<f64>,
+    /// The objective (Hz): the highest of them.
+    pub objective_hz: f64,
+    /// Every constraint.
+    pub constraints: Vec<ConstraintValue>,
+    /// Whether every constraint holds (to 1e-9).
+    pub feasible: bool,
+    /// Why the evaluation failed, if it did (then the design counts as infeasible).
+    pub error: Option<String>,
+}
+
+impl Evaluation {
+    /// The smallest constraint value and its name.
+    pub fn worst(&self) -> Option<&ConstraintValue> {
+        self.constraints
+            .iter()
+            .min_by(|a, b| a.value.total_cmp(&b.value))
+    }
+}
+
+/// One row of the Table 3-like history.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct HistoryRow {
+    /// Iteration (0: the start).
+    pub iteration: usize,
+    /// The design and its values.
+    pub evaluation: Evaluation,
+}
+
+/// The synthesis result.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SynthesisResult {
+    /// Scenario name.
+    pub scenario: String,
+    /// Objective used.
+    pub objective: Objective,
+    /// Bearing loads of the hard-mounted reference (N): `TB z`, `GB1`, `GB2`.
+    pub hard_loads_n: Vec<(String, f64)>,
+    /// Mass properties of the suspended assembly.
+    pub assembly: AssemblyInertia,
+    /// The Table 3-like history (improvements of the best feasible design).
+    pub history: Vec<HistoryRow>,
+    /// Every evaluation.
+    pub evaluations: Vec<Evaluation>,
+    /// The optimum, re-evaluated on the full model (with the full-model frequencies when
+    /// the objective is the full model).
+    pub optimum: Evaluation,
+    /// Constraints active at the optimum (normalised value below the tolerance).
+    pub active: Vec<String>,
+    /// COBYLA's termination status.
+    pub status: String,
+    /// The scenario of the optimal design (write it with [`ModelSpec::save`]).
+    #[serde(skip)]
+    pub optimal_spec: ModelSpec,
+}
+
+/// The problem: the resilient scenario, its layout, the hard-mounted reference loads.
+#[derive(Clone, Debug)]
+pub struct Synthesis {
+    spec: ModelSpec,
+    layout: MountLayout,
+    assembly: AssemblyInertia,
+    hard: Vec<(String, f64)>,
+    opts: SynthesisOptions,
+}
+
+/// The constrained bearings (seed 002 Table 2): the thrust bearing's vertical reaction and
+/// the bull-gear bearings' load magnitudes.
+const LOADS: [(&str, bool); 3] = [("TB", true), ("GB1", false), ("GB2", false)];
+
+fn load_of(r: &SteadyStateReport, name: &str, vertical: bool) -> Option<f64> {
+    r.bearing(name).map(|b| {
+        if vertical {
+            b.force_n[2]
+        } else {
+            b.magnitude_n
+        }
+    })
+}
+
+/// The hard-mounted counterpart of a resilient scenario: the body's mounts replaced by a
+/// fixed joint to ground at its link frame (what `hard_mounted.urdf` does).
+pub fn hard_mounted(spec: &ModelSpec, body: &str) -> Result<ModelSpec, SuspensionFullError> {
+    let b = spec
+        .bodies
+        .iter()
+        .find(|b| b.name == body)
+        .ok_or_else(|| SuspensionFullError::NoBody(body.into()))?;
+    let mut s = spec.clone();
+    s.mounts.retain(|m| m.body != body);
+    let mut j = JointSpec::fixed(&format!("{body}_mount"), GROUND, body);
+    j.origin = b.pose.clone();
+    s.joints.push(j);
+    Ok(s)
+}
+
+fn solve(spec: &ModelSpec) -> Result<(crate::model::Model, State), SuspensionFullError> {
+    let model = spec
+        .to_builder()
+        .map_err(|e| SuspensionFullError::Model {
+            scenario: spec.name.clone(),
+            why: e.to_string(),
+        })?
+        .compile()
+        .map_err(|e| SuspensionFullError::Model {
+            scenario: spec.name.clone(),
+            why: e.to_string(),
+        })?;
+    let mut state = State::initial(&model);
+    solve_steady(&model, &mut state, SteadyOptions::default()).map_err(|e| {
+        SuspensionFullError::Steady {
+            scenario: spec.name.clone(),
+            why: e.to_string(),
+        }
+    })?;
+    Ok((model, state))
+}
+
+/// Scaled variable in `[0, 1]` of design variable `i`.
+fn scale(i: usize, v: f64) -> f64 {
+    let (lo, hi) = DESIGN_BOUNDS[i];
+    if i < 2 {
+        (v.log10() - lo.log10()) / (hi.log10() - lo.log10())
+    } else {
+        (v - lo) / (hi - lo)
+    }
+}
+
+fn unscale(i: usize, u: f64) -> f64 {
+    let (lo, hi) = DESIGN_BOUNDS[i];
+    let u = u.clamp(0.0, 1.0);
+    if i < 2 {
+        10f64.powf(lo.log10() + u * (hi.log10() - lo.log10()))
+    } else {
+        lo + u * (hi - lo)
+    }
+}
+
+impl Synthesis {
+    /// Set up from a resilient scenario; the hard-mounted reference is the same scenario
+    /// with the case fixed to ground ([`hard_mounted`]).
+    pub fn new(spec: &ModelSpec, opts: SynthesisOptions) -> Result<Self, SynthesisError> {
+        let hard = hard_mounted(spec, &opts.body)?;
+        Self::with_reference(spec, &hard, opts)
+    }
+
+    /// Set up with an explicit hard-mounted reference scenario.
+    pub fn with_reference(
+        spec: &ModelSpec,
+        hard: &ModelSpec,
+        opts: SynthesisOptions,
+    ) -> Result<Self, SynthesisError> {
+        if !(opts.rho_begin > 0.0 && opts.rho_begin <= 0.5) {
+            return Err(SynthesisError::InvalidOption(format!(
+                "rho_begin must be in (0, 0.5] (scaled variables), got {}",
+                opts.rho_begin
+            )));
+        }
+        if opts.max_evaluations < 10 {
+            return Err(SynthesisError::InvalidOption(format!(
+                "max_evaluations must be at least 10 (COBYLA needs n + 1 = 9 to start), got {}",
+                opts.max_evaluations
+            )));
+        }
+        let (lo, hi) = opts.load_band;
+        if !(lo.is_finite() && hi.is_finite() && lo < 1.0 && hi > 1.0) {
+            return Err(SynthesisError::InvalidOption(format!(
+                "load band must contain 1, got ({lo}, {hi})"
+            )));
+        }
+        let layout = read_layout(spec, &opts.body)?;
+        let (hm, hs) = solve(hard)?;
+        let hr = SteadyStateReport::measure(&hm, &hs, Some(hard));
+        let mut loads = Vec::new();
+        for (b, vertical) in LOADS {
+            let v = load_of(&hr, b, vertical)
+                .ok_or_else(|| SynthesisError::MissingBearing(b.into()))?;
+            if v == 0.0 {
+                return Err(SynthesisError::ZeroLoad(b.into()));
+            }
+            loads.push((
+                if vertical {
+                    format!("{b} z")
+                } else {
+                    b.to_string()
+                },
+                v,
+            ));
+        }
+        let (rm, rs) = solve(spec)?;
+        let assembly = assembly_inertia(spec, &rm, &rs, &opts.body)?;
+        Ok(Self {
+            spec: spec.clone(),
+            layout,
+            assembly,
+            hard: loads,
+            opts,
+        })
+    }
+
+    /// The starting design (the scenario's mounts).
+    pub fn start(&self) -> SuspensionDesign {
+        self.layout.design
+    }
+
+    /// Evaluate design `d` on the full model: constraints and the objective's frequencies.
+    /// Failures (no steady state, too few suspension modes) give an infeasible evaluation
+    /// with the reason, not an error, so the optimiser can step back.
+    pub fn evaluate(
+        &self,
+        d: &SuspensionDesign,
+        objective: Objective,
+        number: usize,
+    ) -> Evaluation {
+        match self.try_evaluate(d, objective, number) {
+            Ok(e) => e,
+            Err(e) => Evaluation {
+                number,
+                design: *d,
+                frequencies_hz: vec![],
+                objective_hz: f64::NAN,
+                constraints: vec![],
+                feasible: false,
+                error: Some(e.to_string()),
+            },
+        }
+    }
+
+    fn try_evaluate(
+        &self,
+        d: &SuspensionDesign,
+        objective: Objective,
+        number: usize,
+    ) -> Result<Evaluation, SuspensionFullError> {
+        let spec = with_design(&self.spec, &self.layout, d)?;
+        let (model, state) = solve(&spec)?;
+        let report = SteadyStateReport::measure(&model, &state, Some(&spec));
+        let mut cons = Vec::new();
+        for c in &report.couplings {
+            let Some(l) = spec
+                .coupling_joints
+                .iter()
+                .find(|x| x.name == c.name)
+                .and_then(|x| x.limits.clone())
+            else {
+                continue;
+            };
+            let m = &c.misalignment;
+            let mut push = |what: &str, q: f64, v: f64, range: (f64, f64)| {
+                cons.push(ConstraintValue {
+                    name: format!("{} {what}", c.name),
+                    value: v,
+                    quantity: q,
+                    range,
+                })
+            };
+            push(
+                "dx (lower)",
+                m.dx_m,
+                (m.dx_m - l.dx_min) / l.dx_min.abs().max(1e-12),
+                (l.dx_min, l.dx_max),
+            );
+            push(
+                "dx (upper)",
+                m.dx_m,
+                (l.dx_max - m.dx_m) / l.dx_max.abs().max(1e-12),
+                (l.dx_min, l.dx_max),
+            );
+            push("dy", m.dy_m, 1.0 - m.dy_m.abs() / l.dy, (-l.dy, l.dy));
+            push("dz", m.dz_m, 1.0 - m.dz_m.abs() / l.dz, (-l.dz, l.dz));
+            push(
+                "theta_y",
+                m.theta_y_rad,
+                1.0 - m.theta_y_rad.abs() / l.theta_y,
+                (-l.theta_y, l.theta_y),
+            );
+            push(
+                "theta_z",
+                m.theta_z_rad,
+                1.0 - m.theta_z_rad.abs() / l.theta_z,
+                (-l.theta_z, l.theta_z),
+            );
+        }
+        let (lo, hi) = self.opts.load_band;
+        for ((b, vertical), (label, r0)) in LOADS.iter().zip(&self.hard) {
+            let r = load_of(&report, b, *vertical).unwrap_or(f64::NAN) / r0;
+            for (side, v) in [("lower", r - lo), ("upper", hi - r)] {
+                cons.push(ConstraintValue {
+                    name: format!("{label} load ratio ({side})"),
+                    value: if v.is_finite() { v } else { -1.0 },
+                    quantity: r,
+                    range: (lo, hi),
+                });
+            }
+        }
+        let study = SuspensionStudy {
+            body: self.opts.body.clone(),
+            full_model: objective == Objective::Full,
+            ..SuspensionStudy::default()
+        };
+        let layout = MountLayout {
+            design: *d,
+            ..self.layout.clone()
+        };
+        let cmp = compare_solved(
+            &spec,
+            &layout,
+            &self.assembly,
+            Some((&model, &state)),
+            &study,
+        )?;
+        let freqs: Vec<f64> = match objective {
+            Objective::ClosedForm => cmp.closed_form_hz.to_vec(),
+            Objective::Coupled => cmp.coupled.iter().map(|m| m.frequency_hz).collect(),
+            Objective::Full => cmp.full.iter().map(|m| m.frequency_hz).collect(),
+        };
+        let obj = freqs.iter().copied().fold(f64::NAN, f64::max);
+        let feasible = cons.iter().all(|c| c.value >= -1e-9);
+        Ok(Evaluation {
+            number,
+            design: *d,
+            frequencies_hz: freqs,
+            objective_hz: obj,
+            constraints: cons,
+            feasible,
+            error: None,
+        })
+    }
+
+    /// Run COBYLA from the scenario's design.
+    pub fn run(&self) -> Result<SynthesisResult, SynthesisError> {
+        let objective = self.opts.objective;
+        let start = self.evaluate(&self.start(), objective, 0);
+        if let Some(e) = &start.error {
+            return Err(SynthesisError::Start(e.clone()));
+        }
+        let n_cons = start.constraints.len();
+        // the objective scale: the start's value, so the objective is O(1) too
+        let f0 = start.objective_hz.max(1e-6);
+        let log: RefCell<Vec<Evaluation>> = RefCell::new(vec![start.clone()]);
+        let last: RefCell<Option<(Vec<f64>, usize)>> = RefCell::new(None);
+        let design_of =
+            |u: &[f64]| SuspensionDesign::from_array(std::array::from_fn(|i| unscale(i, u[i])));
+        // COBYLA asks for the objective and then each constraint at the same point: one
+        // model evaluation per point, cached.
+        let eval_at = |u: &[f64]| -> usize {
+            if let Some((x, k)) = last.borrow().as_ref()
+                && x.as_slice() == u
+            {
+                return *k;
+            }
+            let n = log.borrow().len();
+            let e = match design_of(u) {
+                Ok(d) => self.evaluate(&d, objective, n),
+                Err(err) => Evaluation {
+                    number: n,
+                    design: self.start(),
+                    frequencies_hz: vec![],
+                    objective_hz: f64::NAN,
+                    constraints: vec![],
+                    feasible: false,
+                    error: Some(err.to_string()),
+                },
+            };
+            log.borrow_mut().push(e);
+            *last.borrow_mut() = Some((u.to_vec(), n));
+            n
+        };
+        let f = |u: &[f64], _: &mut ()| -> f64 {
+            let k = eval_at(u);
+            let v = log.borrow()[k].objective_hz;
+            // a failed evaluation: worse than anything seen, so COBYLA steps back
+            if v.is_finite() { v / f0 } else { 10.0 }
+        };
+        let cons: Vec<Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>> = (0..n_cons)
+            .map(|j| {
+                let eval_at = &eval_at;
+                let log = &log;
+                Box::new(move |u: &[f64], _: &mut ()| -> f64 {
+                    let k = eval_at(u);
+                    log.borrow()[k].constraints.get(j).map_or(-1.0, |c| c.value)
+                }) as Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>
+            })
+            .collect();
+        let refs: Vec<&dyn cobyla::Func<()>> =
+            cons.iter().map(|c| c as &dyn cobyla::Func<()>).collect();
+        let x0: Vec<f64> = self
+            .start()
+            .to_array()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| scale(i, *v))
+            .collect();
+        let bounds = vec![(0.0, 1.0); 8];
+        let outcome = cobyla::minimize(
+            f,
+            &x0,
+            &bounds,
+            &refs,
+            (),
+            self.opts.max_evaluations,
+            cobyla::RhoBeg::All(self.opts.rho_begin),
+            Some(cobyla::StopTols {
+                ftol_rel: self.opts.ftol_rel,
+                ..cobyla::StopTols::default()
+            }),
+        );
+        let status = match &outcome {
+            Ok((s, _, _)) => format!("{s:?}"),
+            Err((s, _, _)) => format!("{s:?}"),
+        };
+        drop(refs);
+        drop(cons);
+        let evaluations = log.into_inner();
+        // the best feasible evaluation (the start is feasible or the history starts there)
+        let mut history = vec![HistoryRow {
+            iteration: 0,
+            evaluation: evaluations[0].clone(),
+        }];
+        let mut best: Option<&Evaluation> = evaluations[0].feasible.then_some(&evaluations[0]);
+        // a history row per improvement of at least 0.1 % (COBYLA's last steps shave
+        // micro-hertz off; Table 3 lists the major steps), and the final best
+        let mut shown = best.map_or(f64::INFINITY, |b| b.objective_hz);
+        for e in evaluations.iter().skip(1) {
+            if e.feasible && best.is_none_or(|b| e.objective_hz < b.objective_hz) {
+                best = Some(e);
+                if e.objective_hz < shown * (1.0 - 1e-3) {
+                    shown = e.objective_hz;
+                    history.push(HistoryRow {
+                        iteration: history.len(),
+                        evaluation: e.clone(),
+                    });
+                }
+            }
+        }
+        let best = best.unwrap_or(&evaluations[0]).clone();
+        if history
+            .last()
+            .is_some_and(|h| h.evaluation.number != best.number)
+        {
+            history.push(HistoryRow {
+                iteration: history.len(),
+                evaluation: best.clone(),
+            });
+        }
+        // re-run the full model at the optimum (constraints again, from scratch)
+        let optimum = self.evaluate(&best.design, objective, best.number);
+        let active = optimum
+            .constraints
+            .iter()
+            .filter(|c| c.value < self.opts.active_tolerance)
+            .map(|c| c.name.clone())
+            .collect();
+        let optimal_spec = with_design(&self.spec, &self.layout, &optimum.design)?;
+        Ok(SynthesisResult {
+            scenario: self.spec.name.clone(),
+            objective,
+            hard_loads_n: self.hard.clone(),
+            assembly: self.assembly.clone(),
+            history,
+            evaluations,
+            optimum,
+            active,
+            status,
+            optimal_spec,
+        })
+    }
+}
+
+/// The synthesis of the embedded reference (resilient scenario, hard-mounted reference).
+pub fn synthesize_reference(opts: &SynthesisOptions) -> Result<SynthesisResult, SynthesisError> {
+    let res = ReferenceGearbox::resilient().spec();
+    let hard = ReferenceGearbox::hard().spec();
+    Synthesis::with_reference(&res, &hard, opts.clone())?.run()
+}
+
+impl SynthesisResult {
+    /// The Table 3-like history: iteration, variables, the six frequencies and the worst
+    /// constraint; then the optimum's active constraints.
+    pub fn table(&self) -> String {
+        let mut s = format!(
+            "suspension synthesis of '{}' (objective: highest {} suspension frequency; {} evaluations, COBYLA {})\n",
+            self.scenario,
+            match self.objective {
+                Objective::ClosedForm => "closed-form (seed 002 eq. 1)",
+                Objective::Coupled => "coupled 6x6",
+                Objective::Full => "full-model",
+            },
+            self.evaluations.len(),
+            self.status
+        );
+        s += &format!("  {:>4} {:>5}", "iter", "eval");
+        for v in DESIGN_VARIABLES {
+            s += &format!(" {v:>9}");
+        }
+        s += "   frequencies (Hz)                            max Hz   worst constraint\n";
+        for r in &self.history {
+            let e = &r.evaluation;
+            s += &format!("  {:>4} {:>5}", r.iteration, e.number);
+            for (i, v) in e.design.to_array().iter().enumerate() {
+                if i < 2 {
+                    s += &format!(" {v:>9.3e}");
+                } else {
+                    s += &format!(" {v:>9.4}");
+                }
+            }
+            s += "  ";
+            for f in &e.frequencies_hz {
+                s += &format!(" {f:>6.2}");
+            }
+            s += &format!(" {:>9.3}", e.objective_hz);
+            if let Some(w) = e.worst() {
+                s += &format!("   {} {:.3}", w.name, w.value);
+            }
+            s += "\n";
+        }
+        s += "constraints at the optimum (feasible where >= 0; quantity and allowed range):\n";
+        for c in &self.optimum.constraints {
+            s += &format!(
+                "  {:<28} {:>9.4} {:>12.4e} [{:.4e}, {:.4e}]{}\n",
+                c.name,
+                c.value,
+                c.quantity,
+                c.range.0,
+                c.range.1,
+                if self.active.contains(&c.name) {
+                    "  ACTIVE"
+                } else {
+                    ""
+                }
+            );
+        }
+        s += &format!(
+            "active constraints: {}\n",
+            if self.active.is_empty() {
+                "none".to_string()
+            } else {
+                self.active.join(", ")
+            }
+        );
+        s
+    }
+}
