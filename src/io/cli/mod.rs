@@ -6,11 +6,15 @@
 //! human-readable table, or with `--json` one JSON document on stdout (stable keys, SI
 //! units, the scenario's names); errors go to stderr with a non-zero exit code.
 
+pub mod campbell;
 pub mod check;
 pub mod compare;
+pub mod frf;
+pub mod modes;
 pub mod run;
 pub mod steady;
 pub mod summary;
+pub mod synthesize;
 pub mod transient;
 
 use crate::io::scenario::{BUILTIN, ScenarioError};
@@ -31,6 +35,8 @@ Commands:
   driveline steady SCENARIO [--json]           direct steady state
   driveline run SCENARIO [--json] [--out DIR]  time integration, settled and averaged
   driveline check SCENARIO [--json]            validate and summarise a scenario
+  driveline modes|campbell|frf|synthesize ...  modes, Campbell diagram, frequency response,
+                                               suspension synthesis (seed 002 s. 6)
 
 SCENARIO is a file path or a built-in scenario name.";
 
@@ -54,6 +60,14 @@ pub enum Command {
     Steady(steady::SteadyArgs),
     /// Two scenarios side by side (default: the reference hard-mounted vs resilient).
     Compare(compare::CompareArgs),
+    /// Modes about the steady state (and the suspension modes beside the 6x6 and closed form).
+    Modes(modes::ModesArgs),
+    /// Campbell diagram over a speed range.
+    Campbell(campbell::CampbellArgs),
+    /// Frequency response to a harmonic force or torque.
+    Frf(frf::FrfArgs),
+    /// Suspension synthesis (seed 002 section 6), Table 3-like history.
+    Synthesize(synthesize::SynthesizeArgs),
 }
 
 impl Command {
@@ -64,6 +78,10 @@ impl Command {
             Command::Run(a) => run::execute(a),
             Command::Steady(a) => steady::execute(a),
             Command::Compare(a) => compare::execute(a),
+            Command::Modes(a) => modes::execute(a),
+            Command::Campbell(a) => campbell::execute(a),
+            Command::Frf(a) => frf::execute(a),
+            Command::Synthesize(a) => synthesize::execute(a),
         }
     }
 }
