@@ -6,15 +6,19 @@
 //! - `campbell_gear_pair_100`: 100 pinion speeds from rest to twice the steady speed, MAC
 //!   tracking, 1x and mesh orders.
 //!
-//! The reference-gearbox benches (`reference_hard`: all modes below 500 Hz of the
-//! hard-mounted reference; `campbell_100`) are one call each to [`bench_modes`] and
-//! [`bench_campbell`] once the reference scenarios can be compiled into a `Model`.
+//! - `reference_hard`: linearise the hard-mounted reference gearbox (254 DOFs) about its
+//!   direct steady state and compute all modes below 500 Hz with energy shares.
+//! - `campbell_100`: 100 speeds of HSP_R from rest to 3600 rpm on the hard-mounted
+//!   reference, modes below 100 Hz tracked, 1x and 2x orders.
+//! - `synthesize`: the whole suspension synthesis of the reference (coupled 6x6 objective,
+//!   full-model constraints on the direct steady state, up to 300 evaluations).
 
 use criterion::{
     BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
 };
+use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
 use driveline::model::Model;
-use driveline::reference_models::GearPair;
+use driveline::reference_models::{GearPair, ReferenceGearbox};
 use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
 use driveline::solvers::linearize::{LinearizeOptions, linearize};
 use driveline::solvers::modal::{ModalOptions, modes};
@@ -77,6 +81,39 @@ fn bench(c: &mut Criterion) {
     ];
     g.sample_size(20);
     bench_campbell(&mut g, "campbell_gear_pair_100", &model, &base, &opts);
+
+    let hard = ReferenceGearbox::hard()
+        .build()
+        .expect("reference compiles");
+    let mut s = State::initial(&hard);
+    solve_steady(&hard, &mut s, SteadyOptions::default()).expect("reference steady state");
+    let below = ModalOptions {
+        max_frequency_hz: Some(500.0),
+        ..ModalOptions::default()
+    };
+    bench_modes(&mut g, "reference_hard", &hard, &s, &below);
+    let mut copts = CampbellOptions::new("HSP_R", CampbellOptions::rpm_range(0.0, 3600.0, 100));
+    copts.modal.max_frequency_hz = Some(100.0);
+    copts.orders = vec![
+        ExcitationOrder::once_per_revolution("HSP_R"),
+        ExcitationOrder::harmonic("HSP_R", 2.0),
+    ];
+    g.sample_size(10);
+    bench_campbell(&mut g, "campbell_100", &hard, &s, &copts);
+    let sopts = SynthesisOptions {
+        objective: Objective::Coupled,
+        ..SynthesisOptions::default()
+    };
+    g.bench_function("synthesize", |b| {
+        b.iter(|| {
+            black_box(
+                synthesize_reference(&sopts)
+                    .expect("synthesis")
+                    .evaluations
+                    .len(),
+            )
+        })
+    });
     g.finish();
 }
 
