@@ -38,6 +38,9 @@ use crate::state::State;
 use serde::Serialize;
 use std::cell::RefCell;
 
+/// A constraint of COBYLA (feasible where >= 0), boxed so the count can vary.
+type Constraint<'a> = Box<dyn Fn(&[f64], &mut ()) -> f64 + 'a>;
+
 /// Which suspension frequencies the objective takes the highest of.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -236,7 +239,7 @@ pub fn hard_mounted(spec: &ModelSpec, body: &str) -> Result<ModelSpec, Suspensio
     let mut s = spec.clone();
     s.mounts.retain(|m| m.body != body);
     let mut j = JointSpec::fixed(&format!("{body}_mount"), GROUND, body);
-    j.origin = b.pose.clone();
+    j.origin = b.pose;
     s.joints.push(j);
     Ok(s)
 }
@@ -388,7 +391,7 @@ impl Synthesis {
                 .coupling_joints
                 .iter()
                 .find(|x| x.name == c.name)
-                .and_then(|x| x.limits.clone())
+                .and_then(|x| x.limits)
             else {
                 continue;
             };
@@ -519,14 +522,14 @@ impl Synthesis {
             // a failed evaluation: worse than anything seen, so COBYLA steps back
             if v.is_finite() { v / f0 } else { 10.0 }
         };
-        let cons: Vec<Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>> = (0..n_cons)
+        let cons: Vec<Constraint<'_>> = (0..n_cons)
             .map(|j| {
                 let eval_at = &eval_at;
                 let log = &log;
                 Box::new(move |u: &[f64], _: &mut ()| -> f64 {
                     let k = eval_at(u);
                     log.borrow()[k].constraints.get(j).map_or(-1.0, |c| c.value)
-                }) as Box<dyn Fn(&[f64], &mut ()) -> f64 + '_>
+                }) as Constraint<'_>
             })
             .collect();
         let refs: Vec<&dyn cobyla::Func<()>> =
