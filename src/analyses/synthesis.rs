@@ -643,7 +643,7 @@ impl SynthesisResult {
         for v in DESIGN_VARIABLES {
             s += &format!(" {v:>9}");
         }
-        s += "   frequencies (Hz)                            max Hz   worst constraint\n";
+        s += "   frequencies (Hz)                            max Hz   R_TBz  R_GB1  R_GB2 (x hard)  misalign. margin  worst constraint\n";
         for r in &self.history {
             let e = &r.evaluation;
             s += &format!("  {:>4} {:>5}", r.iteration, e.number);
@@ -659,8 +659,29 @@ impl SynthesisResult {
                 s += &format!(" {f:>6.2}");
             }
             s += &format!(" {:>9.3}", e.objective_hz);
+            // the constraint values: load ratios, and the smallest misalignment margin
+            // (1 = no misalignment, 0 = at a limit)
+            let ratio = |prefix: &str| {
+                e.constraints
+                    .iter()
+                    .find(|c| c.name.starts_with(prefix) && c.name.contains("load ratio"))
+                    .map_or(f64::NAN, |c| c.quantity)
+            };
+            let margin = e
+                .constraints
+                .iter()
+                .filter(|c| !c.name.contains("load ratio"))
+                .map(|c| c.value)
+                .fold(f64::INFINITY, f64::min);
+            s += &format!(
+                "  {:>6.3} {:>6.3} {:>6.3}          {:>8.3}",
+                ratio("TB"),
+                ratio("GB1"),
+                ratio("GB2"),
+                margin
+            );
             if let Some(w) = e.worst() {
-                s += &format!("   {} {:.3}", w.name, w.value);
+                s += &format!("          {} {:.3}", w.name, w.value);
             }
             s += "\n";
         }
