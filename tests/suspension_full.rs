@@ -158,3 +158,29 @@ fn synthesis_optimum_satisfies_the_constraints_rerun_from_its_file() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn hard_mounted_counterpart_loads_match_the_reference_scenario() {
+    // the synthesis' load reference for a user scenario (case fixed at its link frame)
+    // against the embedded hard-mounted reference built independently by ReferenceGearbox
+    let derived =
+        driveline::analyses::synthesis::hard_mounted(&ReferenceGearbox::resilient().spec(), "case")
+            .unwrap();
+    let loads = |spec: &driveline::model::spec::ModelSpec| {
+        let m = spec.to_builder().unwrap().compile().unwrap();
+        let mut s = State::initial(&m);
+        solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+        let r = SteadyStateReport::measure(&m, &s, Some(spec));
+        [
+            r.bearing("TB").unwrap().force_n[2],
+            r.bearing("GB1").unwrap().magnitude_n,
+            r.bearing("GB2").unwrap().magnitude_n,
+        ]
+    };
+    let (a, b) = (loads(&derived), loads(&ReferenceGearbox::hard().spec()));
+    for (x, y) in a.iter().zip(b) {
+        println!("derived {x:.6} N, reference {y:.6} N");
+        // same model up to the joint's name: equal to the steady solver's tolerance
+        assert!((x - y).abs() <= 1e-6 * y.abs());
+    }
+}
