@@ -560,13 +560,13 @@ impl LinearModel {
         if self.rank == 0 {
             return y.to_vec();
         }
-        let mut x = vec![nalgebra::Complex::new(0.0, 0.0); n];
-        for (k, yk) in y.iter().enumerate() {
-            for (i, xi) in x.iter_mut().enumerate() {
-                *xi += yk * self.null_space[(i, k)];
-            }
-        }
-        x
+        // `N y` as one real product on the (re, im) columns
+        let yr = Mat::from_fn(y.len(), 2, |i, c| if c == 0 { y[i].re } else { y[i].im });
+        let x = &self.null_space * &yr;
+        debug_assert_eq!(x.nrows(), n);
+        (0..n)
+            .map(|i| nalgebra::Complex::new(x[(i, 0)], x[(i, 1)]))
+            .collect()
     }
     /// Names of the DOFs (e.g. `"body pinion dof rx"`), from [`Model::describe_unknown`].
     pub fn dof_names(&self) -> &[String] {

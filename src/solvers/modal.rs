@@ -823,20 +823,13 @@ fn normalise(v: &mut [EnergyShare]) {
 }
 
 pub(crate) fn mat_vec(a: &Mat<f64>, x: &[C64]) -> Vec<C64> {
-    let n = a.nrows();
-    let mut y = vec![C64::new(0.0, 0.0); n];
-    for (j, xj) in x.iter().enumerate() {
-        if xj.re == 0.0 && xj.im == 0.0 {
-            continue;
-        }
-        for (i, yi) in y.iter_mut().enumerate() {
-            let v = a[(i, j)];
-            if v != 0.0 {
-                *yi += xj * v;
-            }
-        }
-    }
-    y
+    // real and imaginary parts as the two columns of one real product: faer's blocked
+    // kernel instead of n^2 bounds-checked reads (the energies of every mode need this)
+    let xr = Mat::from_fn(x.len(), 2, |i, c| if c == 0 { x[i].re } else { x[i].im });
+    let y = a * &xr;
+    (0..y.nrows())
+        .map(|i| C64::new(y[(i, 0)], y[(i, 1)]))
+        .collect()
 }
 
 fn vec3(x: &[C64], o: usize) -> Vector3<C64> {
