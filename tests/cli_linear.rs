@@ -84,6 +84,30 @@ fn modes_of_the_gear_pair_at_rest_and_the_frf_peaks_there() {
         "--json",
     ]);
     let c = &r["frequency_response"]["responses"][0];
+    // an element output beside a DOF: the bearing force responds too, finite everywhere
+    let e = json(&[
+        "frf",
+        "gear_pair",
+        "--at-rest",
+        "--input",
+        "mesh@gear:fy",
+        "--output",
+        "gear:y",
+        "--output",
+        "gear_fore:force_y_n",
+        "--hz",
+        "250:450:5",
+        "--json",
+    ]);
+    let rs = e["frequency_response"]["responses"].as_array().unwrap();
+    assert_eq!(rs.len(), 2);
+    assert!(
+        rs[1]["magnitude"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|m| m.as_f64().unwrap().is_finite() && m.as_f64().unwrap() > 0.0)
+    );
     let mag: Vec<f64> = c["magnitude"]
         .as_array()
         .unwrap()
@@ -262,6 +286,20 @@ fn bad_input_is_a_typed_error_not_a_panic() {
             "1:10:3",
         ],
         "nobody",
+    );
+    fails(
+        &[
+            "frf",
+            "gear_pair",
+            "--at-rest",
+            "--input",
+            "mesh@gear:fy",
+            "--output",
+            "gear_fore:no_such_output",
+            "--hz",
+            "1:10:3",
+        ],
+        "no_such_output",
     );
     fails(&["synthesize", "gear_pair"], "no body 'case'");
     fails(&["synthesize", "hard_mounted"], "0 mounts found");

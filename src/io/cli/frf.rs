@@ -1,7 +1,8 @@
 //! `driveline frf SCENARIO --input MARKER:DIR --output BODY:DOF [--output ...] --hz
 //! FROM:TO:N [--json] [--out DIR]`: frequency response about the direct steady state to a
 //! unit harmonic force (`fx`, `fy`, `fz`, N) or torque (`mx`, `my`, `mz`, N m) in global
-//! axes at a marker, of body DOFs (`x`, `y`, `z` in m, `rx`, `ry`, `rz` in rad), by a direct
+//! axes at a marker, of body DOFs (`x`, `y`, `z` in m, `rx`, `ry`, `rz` in rad) or element
+//! outputs (`ELEMENT:QUANTITY`, e.g. a bearing force), by a direct
 //! solution per frequency (see [`crate::solvers::frequency_response`]); `--out` draws
 //! magnitude and phase (SVG and PNG) and writes `frf.csv`.
 
@@ -26,7 +27,8 @@ pub struct FrfArgs {
     /// global axes.
     #[arg(long, value_name = "MARKER:DIR")]
     pub input: String,
-    /// A response: BODY:x|y|z|rx|ry|rz (m or rad). Repeat for several.
+    /// A response: BODY:x|y|z|rx|ry|rz (m or rad), or ELEMENT:QUANTITY for an element
+    /// output (e.g. GB1:force_z_n, N). Repeat for several.
     #[arg(long, value_name = "BODY:DOF", required = true)]
     pub output: Vec<String>,
     /// Frequencies (Hz): FROM:TO:N equally spaced, both ends included.
@@ -80,15 +82,17 @@ fn load(s: &str) -> Result<HarmonicLoad, CliError> {
 
 fn response(s: &str) -> Result<Response, CliError> {
     let (b, d) = split("--output", s)?;
-    let i = ["x", "y", "z", "rx", "ry", "rz"]
-        .iter()
-        .position(|x| *x == d)
-        .ok_or_else(|| {
-            CliError::Solve(format!(
-                "--output '{s}': DOF '{d}' is not one of x y z rx ry rz"
-            ))
-        })?;
-    Ok(Response::dof(b, i))
+    // a body DOF, or else an element output (e.g. `GB1:force_z_n`, `M1_UR:mesh_force_n`);
+    // unknown names are reported by the solver with the available ones
+    Ok(
+        match ["x", "y", "z", "rx", "ry", "rz"]
+            .iter()
+            .position(|x| *x == d)
+        {
+            Some(i) => Response::dof(b, i),
+            None => Response::element(b, d),
+        },
+    )
 }
 
 /// Run `frf`.
