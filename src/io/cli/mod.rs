@@ -7,12 +7,16 @@
 //! units, the scenario's names); errors go to stderr with a non-zero exit code.
 
 pub mod align;
+pub mod campbell;
 pub mod check;
 pub mod compare;
+pub mod frf;
+pub mod modes;
 pub mod run;
 pub mod steady;
 pub mod summary;
 pub mod sweep;
+pub mod synthesize;
 pub mod tmm;
 pub mod transient;
 
@@ -36,6 +40,8 @@ Commands:
   driveline check SCENARIO [--json]            validate and summarise a scenario
   driveline tmm | align | sweep SCENARIO ...   transfer-matrix modes, shaft alignment,
                                                coupling stiffness x speed sweep (--shard, --merge)
+  driveline modes|campbell|frf|synthesize ...  modes, Campbell diagram, frequency response,
+                                               suspension synthesis (seed 002 s. 6)
 
 SCENARIO is a file path or a built-in scenario name.";
 
@@ -65,6 +71,14 @@ pub enum Command {
     Align(align::AlignArgs),
     /// Parameter x speed sweep of the torsional chain (shardable, mergeable).
     Sweep(sweep::SweepArgs),
+    /// Modes about the steady state (and the suspension modes beside the 6x6 and closed form).
+    Modes(modes::ModesArgs),
+    /// Campbell diagram over a speed range.
+    Campbell(campbell::CampbellArgs),
+    /// Frequency response to a harmonic force or torque.
+    Frf(frf::FrfArgs),
+    /// Suspension synthesis (seed 002 section 6), Table 3-like history.
+    Synthesize(synthesize::SynthesizeArgs),
 }
 
 impl Command {
@@ -78,6 +92,10 @@ impl Command {
             Command::Tmm(a) => tmm::execute(a),
             Command::Align(a) => align::execute(a),
             Command::Sweep(a) => sweep::execute(a),
+            Command::Modes(a) => modes::execute(a),
+            Command::Campbell(a) => campbell::execute(a),
+            Command::Frf(a) => frf::execute(a),
+            Command::Synthesize(a) => synthesize::execute(a),
         }
     }
 }
