@@ -335,3 +335,82 @@ fn a_closed_stdout_ends_the_program_quietly() {
     let err = text(&o.stderr);
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn compare_runs_end_to_end_with_every_documented_key() {
+    let o = run(&["compare", "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(
+        v["scenarios"],
+        serde_json::json!(["hard_mounted", "resilient"])
+    );
+    for side in ["a", "b"] {
+        let ss = &v[side]["steady_state"];
+        // the keys issue 5 documents
+        assert!(ss["speeds_rad_s"]["2RG"].is_f64());
+        // the 26 gearbox bearings and the 11 supports of the shaft line (TB, B1..B10)
+        assert_eq!(ss["bearings"].as_array().unwrap().len(), 26 + 11);
+        for b in ss["bearings"].as_array().unwrap() {
+            assert!(b["name"].is_string() && b["magnitude_n"].is_f64());
+            assert_eq!(b["force_n"].as_array().unwrap().len(), 3);
+        }
+        assert_eq!(ss["meshes"].as_array().unwrap().len(), 8);
+        for m in ss["meshes"].as_array().unwrap() {
+            assert!(m["transmission_error_rad"].is_f64() && m["moment_nm"].is_f64());
+        }
+        let couplings = ss["couplings"].as_array().unwrap();
+        assert_eq!(couplings.len(), 2);
+        for c in couplings {
+            for k in ["dx_m", "dy_m", "dz_m", "theta_y_rad", "theta_z_rad"] {
+                assert!(c["misalignment"][k].is_f64(), "{k}");
+            }
+            assert_eq!(c["within_limits"], true);
+        }
+        assert_eq!(ss["case"]["displacement_m"].as_array().unwrap().len(), 3);
+        assert_eq!(ss["case"]["rotation_rad"].as_array().unwrap().len(), 3);
+        assert!(v[side]["transient"]["timing"]["steps"].as_u64().unwrap() > 0);
+        // the propeller-law equilibrium fixes the speed (reference_gearbox tests it to 1e-8;
+        // here 1e-6 allows for the quills' rotating damping, see that test)
+        let w = ss["speeds_rad_s"]["2RG"].as_f64().unwrap();
+        let w_eq = driveline::reference_models::gearbox::propeller_equilibrium_speed();
+        assert!(((w - w_eq) / w_eq).abs() < 1e-6, "{w} vs {w_eq}");
+    }
+    assert!(v["timing"]["wall_s"].is_f64() && v["timing"]["steps"].as_u64().unwrap() > 0);
+    // the resilient mounts raise GB1 but stay inside the paper's 85-115 % (seed 002 s. 6)
+    let gb1 = |side: &str| {
+        v[side]["steady_state"]["bearings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["name"] == "GB1")
+            .unwrap()["magnitude_n"]
+            .as_f64()
+            .unwrap()
+    };
+    let ratio = gb1("b") / gb1("a");
+    assert!((1.0..1.15).contains(&ratio), "GB1 ratio {ratio}");
+    // a hard-mounted case does not move; the suspension is reported for the resilient one
+    assert!(v["suspension"]["hard_mounted"].is_null());
+    let sus = &v["suspension"]["resilient"];
+    assert_eq!(sus["coupled"].as_array().unwrap().len(), 6);
+    assert_eq!(sus["full"].as_array().unwrap().len(), 6);
+    assert_eq!(sus["closed_form_hz"].as_array().unwrap().len(), 6);
+}
+
+#[test]
+fn compare_text_shows_limits_and_the_suspension() {
+    let o = run(&["compare", "--no-transient"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = text(&o.stdout);
+    for needle in [
+        "direct steady state",
+        "coupling-joint misalignment against the allowed range",
+        "hard_mounted: within limits; resilient: within limits",
+        "isolator loads in resilient",
+        "suspended gearbox modes",
+        "highest: closed form",
+    ] {
+        assert!(s.contains(needle), "missing '{needle}' in\n{s}");
+    }
+}

@@ -7,8 +7,12 @@
 
 use super::transient::integrate;
 use super::{CliError, print_json};
+use crate::analyses::suspension_full::{
+    SuspensionComparison, SuspensionStudy, assembly_inertia, compare_solved, read_layout,
+};
 use crate::io::report::SteadyStateReport;
 use crate::io::scenario::Scenario;
+use crate::state::State;
 use serde::Serialize;
 use serde_json::json;
 use std::path::PathBuf;
@@ -291,6 +295,27 @@ fn limits_text(
     s
 }
 
+/// The suspension modes of a scenario whose case sits on the paper's isolator layout
+/// (closed form, coupled 6x6 and full model about the direct steady state `state`);
+/// `None` for a hard-mounted case.
+fn suspension(sc: &Scenario, state: &State) -> Result<Option<SuspensionComparison>, CliError> {
+    let Ok(layout) = read_layout(&sc.spec, "case") else {
+        return Ok(None);
+    };
+    let model = sc.compile()?;
+    let fail = |e: String| CliError::Solve(format!("{}: suspension modes: {e}", sc.file));
+    let asm = assembly_inertia(&sc.spec, &model, state, "case").map_err(|e| fail(e.to_string()))?;
+    compare_solved(
+        &sc.spec,
+        &layout,
+        &asm,
+        Some((&model, state)),
+        &SuspensionStudy::default(),
+    )
+    .map(Some)
+    .map_err(|e| fail(e.to_string()))
+}
+
 /// Run `compare`.
 pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
     let t0 = std::time::Instant::now();
@@ -298,8 +323,9 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
     let nb = a.b.clone().unwrap_or_else(|| "resilient".into());
     let sa = Scenario::open(&na)?;
     let sb = Scenario::open(&nb)?;
-    let (da, ra, _, wa) = super::steady::solve(&sa)?;
-    let (db, rb, _, wb) = super::steady::solve(&sb)?;
+    let (da, ra, state_a, wa) = super::steady::solve(&sa)?;
+    let (db, rb, state_b, wb) = super::steady::solve(&sb)?;
+    let suspensions = [suspension(&sa, &state_a)?, suspension(&sb, &state_b)?];
     let direct = rows(&da, &db);
     let mut transient = None;
     let mut steps = 0usize;
@@ -353,6 +379,10 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
             "a": side(&da, &ra, wa, transient.as_ref().map(|t| &t.0), &sa),
             "b": side(&db, &rb, wb, transient.as_ref().map(|t| &t.1), &sb),
             "comparison": {"direct": direct, "transient": trows},
+            "suspension": {
+                sa.spec.name.as_str(): suspensions[0],
+                sb.spec.name.as_str(): suspensions[1],
+            },
             "timing": {"wall_s": wall, "steps": steps},
             "files": files,
         }));
@@ -386,6 +416,18 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
                 i.name, i.force_n[0], i.force_n[1], i.force_n[2], i.magnitude_n
             );
         }
+    }
+    for sus in suspensions.iter().flatten() {
+        println!(
+            "\nsuspended gearbox modes (seed 002 s. 6; closed form eq. 1, coupled 6x6, full model):"
+        );
+        print!("{}", sus.table());
+        println!(
+            "  highest: closed form {:.2} Hz, 6x6 {:.2} Hz, full model {:.2} Hz",
+            sus.closed_form_max(),
+            sus.coupled_max(),
+            sus.full_max()
+        );
     }
     if let (Some((ta, tb)), Some(tr)) = (&transient, &trows) {
         println!();
