@@ -99,5 +99,11 @@ fn shaftline_3s(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(flex, flex_benches, shaftline_3s);
+// Criterion's HTML charts need a system font this project does not assume (plots of our
+// own use the shipped DejaVu font); the medians are printed either way.
+criterion_group! {
+    name = flex;
+    config = Criterion::default().without_plots();
+    targets = flex_benches, shaftline_3s
+}
 criterion_main!(flex);

@@ -94,5 +94,11 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+// Criterion's HTML charts need a system font this project does not assume (plots of our
+// own use the shipped DejaVu font); the medians are printed either way.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
 criterion_main!(benches);
