@@ -16,7 +16,7 @@ fn load_and_compile(p: &Path) -> Result<(), ScenarioError> {
 #[test]
 fn every_bad_scenario_fails_with_its_message_at_its_line() {
     let cases = corpus();
-    assert!(cases.len() >= 25, "{} corpus files", cases.len());
+    assert!(cases.len() >= 55, "{} corpus files", cases.len());
     let mut failures = Vec::new();
     for (p, line, fragment) in &cases {
         let err = match load_and_compile(p) {

@@ -90,8 +90,26 @@ impl ScenarioError {
         if let Some(e) = &self.element {
             s += &format!("{e}: ");
         }
-        s + &self.message
+        s += &self.message;
+        one_line(&s)
     }
+}
+
+/// `s` with line breaks and other control characters escaped (`\n`, `\u{1b}`), so
+/// that a message quoting file content stays one line.
+fn one_line(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// A warning (a legal value that looks wrong), with where it is.

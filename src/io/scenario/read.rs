@@ -102,17 +102,22 @@ pub(super) fn origin(
 
 /// Read and validate a whole scenario document.
 pub(super) fn read(xml: &str, file: &str, root: AssetRoot) -> Result<Scenario, ScenarioError> {
+    check_depth(xml, file)?;
     let doc = roxmltree::Document::parse(xml).map_err(|e| {
-        let p = e.pos();
-        ScenarioError::at(
-            file,
-            Loc {
-                line: p.row,
-                column: p.col,
-            },
-            None,
-            format!("malformed XML: {e}"),
-        )
+        // the parser has no position for a file that stops early: the end of the text
+        let loc = match e {
+            roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => {
+                end_of(xml)
+            }
+            _ => {
+                let p = e.pos();
+                Loc {
+                    line: p.row,
+                    column: p.col,
+                }
+            }
+        };
+        ScenarioError::at(file, loc, None, format!("malformed XML: {e}"))
     })?;
     let cx = Cx { file, doc: &doc };
     let robot = El::new(&cx, doc.root_element());
@@ -153,4 +158,81 @@ pub(super) fn read(xml: &str, file: &str, root: AssetRoot) -> Result<Scenario, S
         warnings,
         sources: map,
     })
+}
+
+/// Deepest element nesting accepted. Scenarios nest at most 5 deep (`robot`, `link`,
+/// `visual`, `geometry`, `mesh`); the XML parser recurses per level, so a file nested
+/// thousands deep would overflow a thread's stack instead of failing with a message.
+pub(super) const MAX_DEPTH: usize = 32;
+
+/// Reject documents nested deeper than [`MAX_DEPTH`] before parsing, by a scan of the
+/// tags (comments, processing instructions, CDATA, declarations and quoted attribute
+/// values skipped). Malformed markup is left to the parser.
+fn check_depth(xml: &str, file: &str) -> Result<(), ScenarioError> {
+    let b = xml.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    let skip_to = |from: usize, pat: &[u8]| -> usize {
+        b[from..]
+            .windows(pat.len())
+            .position(|w| w == pat)
+            .map_or(b.len(), |k| from + k + pat.len())
+    };
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i = skip_to(i + 4, b"-->");
+        } else if rest.starts_with(b"<![CDATA[") {
+            i = skip_to(i + 9, b"]]>");
+        } else if rest.starts_with(b"<?") {
+            i = skip_to(i + 2, b"?>");
+        } else if rest.starts_with(b"<!") {
+            i = skip_to(i + 2, b">");
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
+            i = skip_to(i + 2, b">");
+        } else {
+            // an opening tag: find its end outside quotes
+            let start = i;
+            let mut j = i + 1;
+            let mut quote = None;
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, b'"' | b'\'') => quote = Some(b[j]),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            let empty = j < b.len() && b[j - 1] == b'/';
+            if !empty {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Err(ScenarioError::at(
+                        file,
+                        end_of(&xml[..start]),
+                        None,
+                        format!("elements nested deeper than {MAX_DEPTH} levels"),
+                    ));
+                }
+            }
+            i = j + 1;
+        }
+    }
+    Ok(())
+}
+
+/// The position just after `text` (1-based line and column).
+fn end_of(text: &str) -> Loc {
+    let line = text.matches('\n').count() as u32 + 1;
+    let column = text[text.rfind('\n').map_or(0, |k| k + 1)..]
+        .chars()
+        .count() as u32
+        + 1;
+    Loc { line, column }
 }
