@@ -181,17 +181,19 @@ pub enum SolveError {
         hint: String,
     },
     /// A residual or state became NaN or infinite.
-    #[error("non-finite value at t = {t:.6} s (iteration {iteration}) in {equation}")]
+    #[error("non-finite value at t = {t:.6} s (iteration {iteration}) in {equation}; hint: {hint}")]
     NotFinite {
         /// Time (s).
         t: f64,
         /// Newton iteration.
         iteration: usize,
-        /// Where.
+        /// Where: the element whose force or constraint residual is NaN or infinite.
         equation: String,
+        /// What to check.
+        hint: String,
     },
     /// The adaptive step size fell below its minimum.
-    #[error("step size {h:.3e} s fell below the minimum {h_min:.3e} s at t = {t:.6} s; largest local errors: {}", list(.worst))]
+    #[error("step size {h:.3e} s fell below the minimum {h_min:.3e} s at t = {t:.6} s after {iterations} Newton iterations in the last try (scaled error {residual:.3e}); largest: {}; hint: {hint}", list(.worst))]
     StepSizeUnderflow {
         /// Time (s).
         t: f64,
@@ -199,8 +201,15 @@ pub enum SolveError {
         h: f64,
         /// Minimum allowed.
         h_min: f64,
+        /// Newton iterations of the last try.
+        iterations: usize,
+        /// Scaled residual (Newton failure) or local error estimate (rejection) of the
+        /// last try.
+        residual: f64,
         /// Equations with the largest error estimates.
         worst: Vec<Contributor>,
+        /// What to try.
+        hint: String,
     },
     /// Invalid solver options.
     #[error("invalid solver options: {0}")]

@@ -10,6 +10,7 @@
 
 pub mod campbell;
 pub mod config;
+mod diagnose;
 pub mod frequency_response;
 pub mod linearize;
 pub mod modal;

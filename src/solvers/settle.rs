@@ -125,6 +125,43 @@ impl SettleMonitor {
         }
     }
 
+    /// Channels still moving at `t` under the detect rule: `(name, spread over the last
+    /// window, allowed spread)`, most out of tolerance first.
+    pub fn unsettled(&self, t: f64) -> Vec<(String, f64, f64)> {
+        let SettleRule::Detect {
+            window,
+            rel_tol,
+            abs_tol,
+        } = self.opts.rule
+        else {
+            return Vec::new();
+        };
+        let times = &self.rec.time;
+        let first = times.partition_point(|&x| x < t - window);
+        let mut out: Vec<(String, f64, f64)> = self
+            .rec
+            .values
+            .iter()
+            .zip(self.rec.names())
+            .filter_map(|(h, name)| {
+                let w = &h[first.min(h.len())..];
+                if w.is_empty() {
+                    return None;
+                }
+                let (lo, hi) = w
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                        (a.min(x), b.max(x))
+                    });
+                let mean = w.iter().sum::<f64>() / w.len() as f64;
+                let allowed = rel_tol * mean.abs() + abs_tol;
+                (!(hi - lo <= allowed)).then(|| (name.clone(), hi - lo, allowed))
+            })
+            .collect();
+        out.sort_by(|a, b| (b.1 / b.2).total_cmp(&(a.1 / a.2)));
+        out
+    }
+
     fn is_stationary(&self, t: f64) -> bool {
         match self.opts.rule {
             SettleRule::Fixed(ts) => t + 1e-12 >= ts,
@@ -204,11 +241,32 @@ pub fn run_to_steady_state(
     let mut ga = GeneralizedAlpha::new(model, transient)?;
     ga.initialize(state)?;
     let stats = ga.run(state, settle.max_time, &mut mon)?;
-    mon.result(stats)
-        .ok_or_else(|| SolveError::SteadyStateNotFound {
+    let t_end = state.t;
+    let steps = stats.steps;
+    mon.result(stats).ok_or_else(|| {
+        let moving: Vec<String> = mon
+            .unsettled(t_end)
+            .iter()
+            .take(3)
+            .map(|(n, spread, allowed)| {
+                format!("{n} varies by {spread:.3e} over the window (allowed {allowed:.3e})")
+            })
+            .collect();
+        let why = match settle.rule {
+            SettleRule::Fixed(ts) => format!("the fixed settle time {ts} s is beyond it"),
+            SettleRule::Detect { window, .. } if t_end < window => {
+                format!("the run is shorter than the settle window {window} s")
+            }
+            SettleRule::Detect { .. } if moving.is_empty() => {
+                "settled too late to average".to_string()
+            }
+            SettleRule::Detect { .. } => moving.join("; "),
+        };
+        SolveError::SteadyStateNotFound {
             reason: format!(
-                "not settled by t = {:.3} s (rule {:?}); lengthen max_time or loosen the tolerance",
-                settle.max_time, settle.rule
+                "not settled by t = {t_end:.3} s after {steps} steps (rule {:?}): {why}; hint: lengthen max_time ({:.3} s) or loosen the tolerance",
+                settle.rule, settle.max_time
             ),
-        })
+        }
+    })
 }

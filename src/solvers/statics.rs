@@ -72,22 +72,35 @@ pub fn solve_static(
                 t: state.t,
                 iteration: it,
                 equation: format!("{} {}", el.kind(), el.name()),
+                hint: format!(
+                    "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
+                    el.kind(),
+                    el.name()
+                ),
             });
         }
         rhs[..n_dof].copy_from_slice(&forces);
         for m in 0..n_mult {
             rhs[n_dof + m] = -phi[m];
         }
-        let singular = |f: LuFailure| {
-            SolveError::Singular {
+        let singular = |f: LuFailure| SolveError::Singular {
             t: state.t,
             iteration: it,
             equation: match f {
                 LuFailure::Singular { index: Some(i) } => model.describe_unknown(i),
                 _ => "the stiffness matrix".into(),
             },
-            hint: "a body has a direction with no stiffness (free spin, missing support); static equilibrium needs every DOF held".into(),
-        }
+            hint: format!(
+                "a body has a direction with no stiffness (free spin, missing support); static equilibrium needs every DOF held{}",
+                match f {
+                    LuFailure::Singular { index: Some(i) } if i < n_dof => format!(
+                        "; acting on {}: {}",
+                        model.describe_unknown(i),
+                        super::diagnose::describe_elements_on(model, i)
+                    ),
+                    _ => String::new(),
+                }
+            ),
         };
         lu.factor(&values).map_err(singular)?;
         lu.solve_in_place(&mut rhs).map_err(singular)?;

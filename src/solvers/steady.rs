@@ -195,6 +195,11 @@ pub fn solve_steady(
                 t: t0,
                 iteration: it,
                 equation: format!("{} {}", el.kind(), el.name()),
+                hint: format!(
+                    "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
+                    el.kind(),
+                    el.name()
+                ),
             });
         }
         assemble(
@@ -293,9 +298,22 @@ pub fn solve_steady(
             }
             let sensitivity: f64 = vdir.iter().zip(&cv).map(|(a, b)| a * b).sum();
             let scale: f64 = cv.iter().map(|x| x.abs()).fold(0.0, f64::max).max(1e-300);
-            if sensitivity.abs() <= 1e-12 * scale * pat.norm && it == 0 {
+            if sensitivity.abs() <= 1e-12 * scale * pat.norm {
+                if it == 0 {
+                    return Err(SolveError::SteadyStateNotFound {
+                        reason: "the speed is not determined: the train has no speed-dependent load (e.g. a propeller law) or prescribed speed".into(),
+                    });
+                }
+                // the loads have stopped responding to speed part-way: nothing balances
+                let (i, f) = forces.iter().enumerate().fold((0, 0.0f64), |a, (i, f)| {
+                    if f.abs() > a.1 { (i, f.abs()) } else { a }
+                });
                 return Err(SolveError::SteadyStateNotFound {
-                    reason: "the speed is not determined: the train has no speed-dependent load (e.g. a propeller law) or prescribed speed".into(),
+                    reason: format!(
+                        "no equilibrium: at iteration {it} (speed scale {s:.6e} of the initial speeds) the speed-dependent loads no longer change with speed, with residual {f:.3e} on {} (acting: {}); hint: the drive exceeds what the loads absorb at any speed (a saturating torque table?)",
+                        describe(i),
+                        super::diagnose::describe_elements_on(model, i)
+                    ),
                 });
             }
         }
@@ -314,9 +332,17 @@ pub fn solve_steady(
                 LuFailure::Singular { index: Some(i) } => describe(i),
                 _ => "the steady-state Jacobian".into(),
             },
-            hint:
-                "a body may be held in no direction but its spin, or the speed may be undetermined"
-                    .into(),
+            hint: format!(
+                "a body may be held in no direction but its spin, or the speed may be undetermined{}",
+                match f {
+                    LuFailure::Singular { index: Some(i) } if i < n_dof => format!(
+                        "; acting on {}: {}",
+                        model.describe_unknown(i),
+                        super::diagnose::describe_elements_on(model, i)
+                    ),
+                    _ => String::new(),
+                }
+            ),
         };
         lu.factor(&vals).map_err(singular)?;
         lu.solve_in_place(&mut rhs).map_err(singular)?;

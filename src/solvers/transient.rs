@@ -229,11 +229,25 @@ impl<'m> GeneralizedAlpha<'m> {
             LuFailure::Singular { index: None } => "the iteration matrix".into(),
             LuFailure::OutOfMemory => "out of memory".into(),
         };
+        let acting = match f {
+            LuFailure::Singular { index: Some(i) } if i < self.model.n_dof() => format!(
+                "; acting on {}: {}",
+                self.model.describe_unknown(i),
+                super::diagnose::describe_elements_on(self.model, i)
+            ),
+            LuFailure::Singular { index: Some(i) } => format!(
+                "; {} may duplicate another constraint",
+                self.model.describe_unknown(i)
+            ),
+            _ => String::new(),
+        };
         SolveError::Singular {
             t,
             iteration,
             equation,
-            hint: "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints); check the elements acting on it".into(),
+            hint: format!(
+                "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints){acting}"
+            ),
         }
     }
 
@@ -270,6 +284,11 @@ impl<'m> GeneralizedAlpha<'m> {
             t,
             iteration,
             equation: format!("{} {}", e.kind(), e.name()),
+            hint: format!(
+                "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
+                e.kind(),
+                e.name()
+            ),
         }
     }
 
@@ -585,15 +604,22 @@ impl<'m> GeneralizedAlpha<'m> {
         };
         let mut all = self.forces.clone();
         all.extend_from_slice(&self.phi);
-        let worst = self.worst(&all, weights);
+        let top = super::diagnose::largest(&all, weights, 3);
+        let worst = top
+            .iter()
+            .map(|&(i, v)| Contributor {
+                equation: model.describe_unknown(i),
+                value: v,
+            })
+            .collect();
+        let unknowns: Vec<usize> = top.iter().map(|&(i, _)| i).collect();
+        let hint = super::diagnose::step_hint(model, state, &unknowns, h);
         Err(SolveError::NewtonDiverged {
             t: state.t,
             iterations: self.opts.max_iterations,
             residual: residual_norm,
             worst,
-            hint: format!(
-                "try a smaller step than h = {h:.3e} s, or check the stiffness and damping of the elements acting on the listed equations"
-            ),
+            hint,
         })
     }
 
@@ -605,7 +631,12 @@ impl<'m> GeneralizedAlpha<'m> {
 
     /// Local error estimate of the last step (weighted max norm; <= 1 is within tolerance):
     /// the Newmark-family displacement error `(beta - 1/6) h^2 (vdot_{n+1} - vdot_n)`.
-    fn local_error(&self, state: &State, h: f64, a: &AdaptiveStep) -> (f64, Vec<Contributor>) {
+    fn local_error(
+        &self,
+        state: &State,
+        h: f64,
+        a: &AdaptiveStep,
+    ) -> (f64, Vec<Contributor>, Vec<usize>) {
         let c = (self.beta - 1.0 / 6.0).abs() * h * h;
         let n_dof = self.model.n_dof();
         let mut errs = vec![0.0; n_dof];
@@ -616,7 +647,12 @@ impl<'m> GeneralizedAlpha<'m> {
             errs[i] = e / w;
             worst = worst.max(errs[i].abs());
         }
-        (worst, self.worst(&errs, |_| 1.0))
+        let top = super::diagnose::largest(&errs, |_| 1.0, 3);
+        (
+            worst,
+            self.worst(&errs, |_| 1.0),
+            top.into_iter().map(|(i, _)| i).collect(),
+        )
     }
 
     /// Integrate from `state.t` to `t_end`, calling `observer` after every accepted step.
@@ -656,9 +692,10 @@ impl<'m> GeneralizedAlpha<'m> {
                 let mut h = self.h.min(a.h_max);
                 while state.t < t_end - 1e-12 * t_end.abs().max(1.0) {
                     let h_try = h.min(t_end - state.t);
+                    let it0 = self.stats.iterations;
                     match self.step(state, h_try) {
                         Ok(()) => {
-                            let (err, worst) = self.local_error(state, h_try, &a);
+                            let (err, worst, unknowns) = self.local_error(state, h_try, &a);
                             if err > 1.0 {
                                 // reject: back to the previous state
                                 state.clone_from(&self.prev);
@@ -671,7 +708,16 @@ impl<'m> GeneralizedAlpha<'m> {
                                         t: state.t,
                                         h: h_try,
                                         h_min: a.h_min,
+                                        iterations: self.stats.iterations - it0,
+                                        residual: err,
                                         worst,
+                                        hint: format!(
+                                            "the local error stays above the tolerance (abs_tol {:.1e}) at the minimum step; {}",
+                                            a.abs_tol,
+                                            super::diagnose::step_hint(
+                                                self.model, state, &unknowns, h_try
+                                            )
+                                        ),
                                     });
                                 }
                                 continue;
@@ -689,14 +735,23 @@ impl<'m> GeneralizedAlpha<'m> {
                             self.stats.rejected += 1;
                             if h_try <= a.h_min {
                                 return Err(match e {
-                                    SolveError::NewtonDiverged { worst, .. } => {
-                                        SolveError::StepSizeUnderflow {
-                                            t: state.t,
-                                            h: h_try,
-                                            h_min: a.h_min,
-                                            worst,
-                                        }
-                                    }
+                                    SolveError::NewtonDiverged {
+                                        worst,
+                                        iterations,
+                                        residual,
+                                        hint,
+                                        ..
+                                    } => SolveError::StepSizeUnderflow {
+                                        t: state.t,
+                                        h: h_try,
+                                        h_min: a.h_min,
+                                        iterations,
+                                        residual,
+                                        worst,
+                                        hint: format!(
+                                            "Newton fails even at the minimum step: {hint}"
+                                        ),
+                                    },
                                     other => other,
                                 });
                             }
