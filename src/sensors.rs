@@ -64,6 +64,8 @@ pub struct Recorder {
     names: Vec<String>,
     interval: f64,
     next: f64,
+    /// Keep at most this many samples (decimating by 2 when full); `None`: all.
+    max_samples: Option<usize>,
     /// Sample times (s).
     pub time: Vec<f64>,
     /// One history per sensor.
@@ -144,6 +146,7 @@ impl Recorder {
             names,
             interval,
             next: f64::NEG_INFINITY,
+            max_samples: None,
             time: Vec::new(),
             values: vec![Vec::new(); n],
         };
@@ -151,6 +154,19 @@ impl Recorder {
         let st = State::initial(model);
         rec.measure(model, &st);
         Ok(rec)
+    }
+
+    /// Bound the memory of a long run: when `n` samples are stored, every other one is
+    /// dropped and the sampling interval doubles, so at most `n` samples (at least 2) are
+    /// kept, evenly spaced, covering the whole run.
+    pub fn max_samples(mut self, n: usize) -> Self {
+        self.max_samples = Some(n.max(2));
+        self
+    }
+
+    /// The current sampling interval (s): the requested one, doubled at each decimation.
+    pub fn interval(&self) -> f64 {
+        self.interval
     }
 
     /// Channel names, `"<item>.<quantity>"`.
@@ -198,6 +214,29 @@ impl Recorder {
         self.time.push(state.t);
         for (h, x) in self.values.iter_mut().zip(v) {
             h.push(x);
+        }
+        if self.max_samples.is_some_and(|m| self.time.len() >= m) {
+            self.decimate();
+        }
+    }
+
+    /// Keep samples 0, 2, 4, ... and double the interval.
+    fn decimate(&mut self) {
+        fn halve(v: &mut Vec<f64>) {
+            let mut k = 0;
+            for i in (0..v.len()).step_by(2) {
+                v[k] = v[i];
+                k += 1;
+            }
+            v.truncate(k);
+        }
+        halve(&mut self.time);
+        for h in &mut self.values {
+            halve(h);
+        }
+        self.interval *= 2.0;
+        if let Some(&last) = self.time.last() {
+            self.next = last + self.interval;
         }
     }
 }
