@@ -134,10 +134,6 @@ pub struct GeneralizedAlpha<'m> {
     factor_h: f64,
     h: f64,
     stats: TransientStats,
-    /// Contraction estimate `theta / (1 - theta)` of the last measured Newton iteration.
-    eta: f64,
-    /// Steps since `eta` was last measured.
-    eta_age: usize,
 }
 
 /// Parameters `(alpha_m, alpha_f, gamma, beta)` from `rho_inf` (Chung & Hulbert 1993).
@@ -208,8 +204,6 @@ impl<'m> GeneralizedAlpha<'m> {
             factor_h: f64::NAN,
             h: opts.step,
             stats: TransientStats::default(),
-            eta: f64::INFINITY,
-            eta_age: 0,
         })
     }
 
@@ -472,13 +466,8 @@ impl<'m> GeneralizedAlpha<'m> {
             assembled = true;
         }
         let mut last_norm = f64::INFINITY;
-        let mut first_norm = f64::INFINITY;
         let mut residual_norm = f64::INFINITY;
-        // whether the last multiplier correction was within tolerance (the residual-only
-        // acceptance below cannot see multipliers)
-        let mut lambda_converged = n_mult == 0;
         let mut last_norm_l = f64::INFINITY;
-        self.eta_age += 1;
         for it in 0..self.opts.max_iterations {
             if !assembled {
                 let bad = assemble(
@@ -501,8 +490,12 @@ impl<'m> GeneralizedAlpha<'m> {
             for m in 0..n_mult {
                 self.rhs[n_dof + m] = -self.phi[m];
             }
-            // converged without a further solve if the residual could move nothing by more
-            // than 1 % of the tolerance (diagonal estimate of the correction)
+            // Convergence is judged on the Newton correction only (below), never on the
+            // residual alone: with a reused factorisation, and with the strongly coupled
+            // mesh equations even with a fresh one, a diagonal estimate of the correction
+            // from the residual is not a bound on it (it accepted steps whose true
+            // correction was far above the tolerance: a 3e-9 relative speed offset at
+            // tol 1e-12 on the gear pair with mesh-stiffness variation).
             let mut est: f64 = 0.0;
             for i in 0..n_dof {
                 let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
@@ -512,15 +505,6 @@ impl<'m> GeneralizedAlpha<'m> {
                 est = est.max(self.phi[m].abs() / self.opts.abs_tol);
             }
             residual_norm = est;
-            if it > 0 && est <= 1e-2 && lambda_converged {
-                if it == 1 {
-                    // est approximates the next correction: measure the contraction rate
-                    let theta = (est / first_norm).min(0.99);
-                    self.eta = (theta / (1.0 - theta)).max(1e-8);
-                    self.eta_age = 0;
-                }
-                return self.accept(state);
-            }
             if let Err(f) = self.lu.solve_in_place(&mut self.rhs) {
                 return Err(self.singular(state.t, it, f));
             }
@@ -546,7 +530,6 @@ impl<'m> GeneralizedAlpha<'m> {
                 norm_l = norm_l.max(d.abs());
             }
             let norm_l = norm_l / (self.opts.abs_tol_force + self.opts.rel_tol * lam_max);
-            lambda_converged = norm_l <= 1.0;
             // Stagnation at round-off: positions converged far below tolerance but the
             // multiplier correction no longer shrinks. A constraint on an absolute spin
             // angle phi carries round-off eps |phi| into the multipliers amplified by
@@ -563,28 +546,14 @@ impl<'m> GeneralizedAlpha<'m> {
             if norm <= 1.0 {
                 return self.accept(state);
             }
-            // Simplified-Newton stopping rule (Hairer & Wanner, Solving ODEs II, IV.8,
-            // eq. 8.10-8.11): after the first correction the remaining error is about
-            // eta * norm, with eta = theta / (1 - theta) measured in a recent step. Accept if
-            // that is far below the tolerance; re-measure eta every few steps so a change
-            // of nonlinearity is noticed.
-            if it == 0 {
-                first_norm = norm;
-                if self.eta_age < 5 && self.eta * norm <= 1e-2 {
-                    return self.accept(state);
-                }
-            }
+            // No early acceptance from a contraction estimate (the simplified-Newton rule
+            // eta * |correction| <= kappa, Hairer & Wanner IV.8): the max-norm ratio of
+            // successive corrections follows the fast modes and underestimates the slow
+            // contraction of a stale matrix (the mesh stiffness drifts with the mesh
+            // phase); it accepted steps short of the tolerance. The correction itself
+            // must be within tolerance.
             let theta = norm / last_norm;
             last_norm = norm;
-            if it >= 1 && theta < 1.0 {
-                self.eta = (theta / (1.0 - theta)).max(1e-8);
-                self.eta_age = 0;
-                // the same rule within the step: the error left after this correction is
-                // about eta * norm (positions and multipliers together)
-                if self.eta * norm <= 1e-1 {
-                    return self.accept(state);
-                }
-            }
             // slow or diverging with an old matrix: refresh it at the current iterate
             if self.opts.reuse_jacobian && !fresh && (theta > 0.5 || it >= 4) {
                 self.factor(state, coeffs, it + 1)?;
