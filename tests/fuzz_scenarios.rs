@@ -7,8 +7,10 @@
 //! For every input the reader must not panic and must return `Ok` or a `ScenarioError`
 //! that names the file and a line, in one line of text. A scenario that loads is
 //! compiled: it must compile or fail with a typed error, never panic. A counting
-//! allocator flags any single allocation above 256 MiB (a count read from the file
-//! driving an allocation), and a watchdog aborts with the input if one input stops
+//! allocator flags any single allocation, or peak of live heap for one input, above
+//! 256 MiB (a count or length read from the file driving an allocation), caps the live
+//! heap at 2 GiB (abort rather than exhaust the machine), and a watchdog aborts with the
+//! input if one input stops
 //! making progress for 5 minutes (an unbounded loop), so a hang cannot stall the suite.
 //!
 //! `cargo test --release --test fuzz_scenarios` runs 2000 inputs (seed 1). The long
@@ -24,26 +26,56 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// Any single allocation larger than this is a finding.
+/// Any single allocation larger than this, or a peak of live heap above it during one
+/// input, is a finding.
 const BIG_ALLOC: usize = 256 << 20;
+/// Hard cap on live heap: an allocation beyond it fails (the process aborts with
+/// "memory allocation of N bytes failed" and the input is in DRIVELINE_FUZZ_TRACE)
+/// instead of exhausting the machine's memory.
+const HARD_CAP: usize = 2 << 30;
 static LARGEST: AtomicUsize = AtomicUsize::new(0);
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
 
 struct Counting;
+impl Counting {
+    fn grow(&self, by: usize) -> bool {
+        LARGEST.fetch_max(by, Ordering::Relaxed);
+        let live = LIVE.fetch_add(by, Ordering::Relaxed) + by;
+        PEAK.fetch_max(live, Ordering::Relaxed);
+        if live > HARD_CAP {
+            LIVE.fetch_sub(by, Ordering::Relaxed);
+            return false;
+        }
+        true
+    }
+}
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        LARGEST.fetch_max(l.size(), Ordering::Relaxed);
+        if !self.grow(l.size()) {
+            return std::ptr::null_mut();
+        }
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        LIVE.fetch_sub(l.size(), Ordering::Relaxed);
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        LARGEST.fetch_max(l.size(), Ordering::Relaxed);
+        if !self.grow(l.size()) {
+            return std::ptr::null_mut();
+        }
         unsafe { System.alloc_zeroed(l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
-        LARGEST.fetch_max(new, Ordering::Relaxed);
-        unsafe { System.realloc(p, l, new) }
+        if new > l.size() && !self.grow(new - l.size()) {
+            return std::ptr::null_mut();
+        }
+        let q = unsafe { System.realloc(p, l, new) };
+        if new < l.size() {
+            LIVE.fetch_sub(l.size() - new, Ordering::Relaxed);
+        }
+        q
     }
 }
 #[global_allocator]
@@ -466,6 +498,8 @@ fn check(text: &str) -> Result<Outcome, String> {
     const FILE: &str = "fuzz.urdf";
     let assets = Some(root().join("scenarios"));
     LARGEST.store(0, Ordering::Relaxed);
+    let live0 = LIVE.load(Ordering::Relaxed);
+    PEAK.store(live0, Ordering::Relaxed);
     let loaded = catch_unwind(AssertUnwindSafe(|| Scenario::from_xml(text, FILE, assets)))
         .map_err(|p| format!("panic while reading: {}", panic_text(&p)))?;
     let out = match loaded {
@@ -490,6 +524,10 @@ fn check(text: &str) -> Result<Outcome, String> {
     let big = LARGEST.load(Ordering::Relaxed);
     if big > BIG_ALLOC {
         return Err(format!("allocation of {big} bytes"));
+    }
+    let peak = PEAK.load(Ordering::Relaxed).saturating_sub(live0);
+    if peak > BIG_ALLOC {
+        return Err(format!("{peak} bytes of live heap for one input"));
     }
     Ok(out)
 }
@@ -595,6 +633,9 @@ fn campaign(seed: u64, cases: usize) -> Stats {
             }
         }
         progress.store(i, Ordering::Relaxed);
+        if (i + 1) % 5000 == 0 {
+            eprintln!("fuzz seed {seed}: {}", report(&st));
+        }
     }
     progress.store(usize::MAX, Ordering::Relaxed);
     std::panic::set_hook(hook);

@@ -11,6 +11,10 @@ fn spin_axis(b: &BodySpec) -> Vector3<f64> {
     b.pose.rotation() * Vector3::x()
 }
 
+/// Most beam elements a flexible line may be meshed into (the reference shaft line has
+/// 436; 10 000 compile in about 2 s and 0.4 GB).
+pub const MAX_LINE_ELEMENTS: usize = 10_000;
+
 impl ModelSpec {
     pub(super) fn check_gear_mesh(&self, n: &Names<'_>, g: &GearMeshSpec) -> R {
         let k = "gear_mesh";
@@ -165,6 +169,27 @@ impl ModelSpec {
                         pos(k, &f.name, &w(what), v)?;
                     }
                     bore(k, &f.name, s.inner_diameter, s.outer_diameter)?;
+                }
+                // the line is meshed with the smallest element length everywhere: bound
+                // the element count (a typo such as 1e-6 m would otherwise allocate a
+                // mesh of millions of elements and exhaust memory)
+                let min_len = segments
+                    .iter()
+                    .map(|s| s.max_element_length)
+                    .fold(f64::INFINITY, f64::min);
+                let elements: f64 = segments
+                    .iter()
+                    .map(|s| ((s.x_end - s.x_start).abs() / min_len).ceil())
+                    .sum();
+                if !(elements <= MAX_LINE_ELEMENTS as f64) {
+                    return Err(invalid(
+                        k,
+                        &f.name,
+                        format!(
+                            "max_element_length {min_len} m over {} m gives {elements:.0} beam elements; at most {MAX_LINE_ELEMENTS} per line",
+                            last.x_end - first.x_start
+                        ),
+                    ));
                 }
                 let (lo, hi) = (first.x_start, last.x_end);
                 for p in point_masses {
