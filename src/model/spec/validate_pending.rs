@@ -186,7 +186,7 @@ impl ModelSpec {
                         k,
                         &f.name,
                         format!(
-                            "max_element_length {min_len} m over {} m gives {elements:.0} beam elements; at most {MAX_LINE_ELEMENTS} per line",
+                            "max_element_length {min_len:.3e} m over {:.3e} m gives {elements:.3e} beam elements; at most {MAX_LINE_ELEMENTS} per line",
                             last.x_end - first.x_start
                         ),
                     ));
