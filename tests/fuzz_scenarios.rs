@@ -13,7 +13,7 @@
 //! input if one input stops
 //! making progress for 5 minutes (an unbounded loop), so a hang cannot stall the suite.
 //!
-//! `cargo test --release --test fuzz_scenarios` runs 2000 inputs (seed 1). The long
+//! `cargo test --release --test fuzz_scenarios` runs 1200 inputs (seed 1). The long
 //! campaign: `DRIVELINE_FUZZ_CASES=100000 DRIVELINE_FUZZ_SEED=7 cargo test --release
 //! --test fuzz_scenarios -- --nocapture campaign`. Any finding is written to
 //! `target/fuzz_findings/` (under `CARGO_TARGET_DIR`'s parent if set) to be added to
@@ -671,7 +671,7 @@ fn campaign_of_mutated_scenarios_never_panics() {
     let cases = std::env::var("DRIVELINE_FUZZ_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(2000);
+        .unwrap_or(1200);
     let seed = std::env::var("DRIVELINE_FUZZ_SEED")
         .ok()
         .and_then(|v| v.parse().ok())

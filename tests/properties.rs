@@ -435,7 +435,7 @@ const DAMP: Coefficients = Coefficients {
 };
 
 proptest! {
-    #![proptest_config(config(24))]
+    #![proptest_config(config(64))]
 
     /// Forces and moments of every element on its bodies sum to zero about any point.
     #[test]
@@ -600,7 +600,7 @@ fn power(m: &Model, s: &State, element: &str) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(config(6))]
+    #![proptest_config(config(12))]
 
     /// b1 on a bushing K1 to ground, b2 on a bushing K2 (spring) plus C2 (damper) to b1,
     /// a constant global force and torque on b2, random initial twists. Over 400 steps of
