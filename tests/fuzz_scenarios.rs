@@ -409,7 +409,12 @@ fn mutate(rng: &mut Rng, s: &str, other: &str) -> String {
             // deep nesting inside an element
             let e = elements(s);
             let at = if e.is_empty() {
-                s.len() / 2
+                // the middle, moved back to a character boundary
+                let mut k = s.len() / 2;
+                while !s.is_char_boundary(k) {
+                    k -= 1;
+                }
+                k
             } else {
                 let (a, b) = *rng.pick(&e);
                 let t = &s[a..b];
@@ -604,8 +609,21 @@ fn campaign(seed: u64, cases: usize) -> Stats {
         let (_, other) = rng.pick(&files);
         let mut text = base.clone();
         let n_mut = [1, 1, 1, 2, 2, 3, 4][rng.below(7)];
-        for _ in 0..n_mut {
-            text = mutate(&mut rng, &text, other);
+        // a bug of the generator itself is reported as such (the panic hook is silent)
+        let generated = catch_unwind(AssertUnwindSafe(|| {
+            let mut t = text.clone();
+            for _ in 0..n_mut {
+                t = mutate(&mut rng, &t, other);
+            }
+            t
+        }));
+        match generated {
+            Ok(t) => text = t,
+            Err(p) => {
+                st.findings
+                    .push((i, format!("generator panic: {}", panic_text(&p)), text));
+                continue;
+            }
         }
         // random pure garbage now and then
         if rng.below(50) == 0 {
