@@ -134,10 +134,6 @@ pub struct GeneralizedAlpha<'m> {
     factor_h: f64,
     h: f64,
     stats: TransientStats,
-    /// Contraction estimate `theta / (1 - theta)` of the last measured Newton iteration.
-    eta: f64,
-    /// Steps since `eta` was last measured.
-    eta_age: usize,
 }
 
 /// Parameters `(alpha_m, alpha_f, gamma, beta)` from `rho_inf` (Chung & Hulbert 1993).
@@ -208,8 +204,6 @@ impl<'m> GeneralizedAlpha<'m> {
             factor_h: f64::NAN,
             h: opts.step,
             stats: TransientStats::default(),
-            eta: f64::INFINITY,
-            eta_age: 0,
         })
     }
 
@@ -229,11 +223,25 @@ impl<'m> GeneralizedAlpha<'m> {
             LuFailure::Singular { index: None } => "the iteration matrix".into(),
             LuFailure::OutOfMemory => "out of memory".into(),
         };
+        let acting = match f {
+            LuFailure::Singular { index: Some(i) } if i < self.model.n_dof() => format!(
+                "; acting on {}: {}",
+                self.model.describe_unknown(i),
+                super::diagnose::describe_elements_on(self.model, i)
+            ),
+            LuFailure::Singular { index: Some(i) } => format!(
+                "; {} may duplicate another constraint",
+                self.model.describe_unknown(i)
+            ),
+            _ => String::new(),
+        };
         SolveError::Singular {
             t,
             iteration,
             equation,
-            hint: "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints); check the elements acting on it".into(),
+            hint: format!(
+                "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints){acting}"
+            ),
         }
     }
 
@@ -270,6 +278,11 @@ impl<'m> GeneralizedAlpha<'m> {
             t,
             iteration,
             equation: format!("{} {}", e.kind(), e.name()),
+            hint: format!(
+                "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
+                e.kind(),
+                e.name()
+            ),
         }
     }
 
@@ -453,13 +466,8 @@ impl<'m> GeneralizedAlpha<'m> {
             assembled = true;
         }
         let mut last_norm = f64::INFINITY;
-        let mut first_norm = f64::INFINITY;
         let mut residual_norm = f64::INFINITY;
-        // whether the last multiplier correction was within tolerance (the residual-only
-        // acceptance below cannot see multipliers)
-        let mut lambda_converged = n_mult == 0;
         let mut last_norm_l = f64::INFINITY;
-        self.eta_age += 1;
         for it in 0..self.opts.max_iterations {
             if !assembled {
                 let bad = assemble(
@@ -482,8 +490,12 @@ impl<'m> GeneralizedAlpha<'m> {
             for m in 0..n_mult {
                 self.rhs[n_dof + m] = -self.phi[m];
             }
-            // converged without a further solve if the residual could move nothing by more
-            // than 1 % of the tolerance (diagonal estimate of the correction)
+            // Convergence is judged on the Newton correction only (below), never on the
+            // residual alone: with a reused factorisation, and with the strongly coupled
+            // mesh equations even with a fresh one, a diagonal estimate of the correction
+            // from the residual is not a bound on it (it accepted steps whose true
+            // correction was far above the tolerance: a 3e-9 relative speed offset at
+            // tol 1e-12 on the gear pair with mesh-stiffness variation).
             let mut est: f64 = 0.0;
             for i in 0..n_dof {
                 let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
@@ -493,15 +505,6 @@ impl<'m> GeneralizedAlpha<'m> {
                 est = est.max(self.phi[m].abs() / self.opts.abs_tol);
             }
             residual_norm = est;
-            if it > 0 && est <= 1e-2 && lambda_converged {
-                if it == 1 {
-                    // est approximates the next correction: measure the contraction rate
-                    let theta = (est / first_norm).min(0.99);
-                    self.eta = (theta / (1.0 - theta)).max(1e-8);
-                    self.eta_age = 0;
-                }
-                return self.accept(state);
-            }
             if let Err(f) = self.lu.solve_in_place(&mut self.rhs) {
                 return Err(self.singular(state.t, it, f));
             }
@@ -527,7 +530,6 @@ impl<'m> GeneralizedAlpha<'m> {
                 norm_l = norm_l.max(d.abs());
             }
             let norm_l = norm_l / (self.opts.abs_tol_force + self.opts.rel_tol * lam_max);
-            lambda_converged = norm_l <= 1.0;
             // Stagnation at round-off: positions converged far below tolerance but the
             // multiplier correction no longer shrinks. A constraint on an absolute spin
             // angle phi carries round-off eps |phi| into the multipliers amplified by
@@ -544,28 +546,14 @@ impl<'m> GeneralizedAlpha<'m> {
             if norm <= 1.0 {
                 return self.accept(state);
             }
-            // Simplified-Newton stopping rule (Hairer & Wanner, Solving ODEs II, IV.8,
-            // eq. 8.10-8.11): after the first correction the remaining error is about
-            // eta * norm, with eta = theta / (1 - theta) measured in a recent step. Accept if
-            // that is far below the tolerance; re-measure eta every few steps so a change
-            // of nonlinearity is noticed.
-            if it == 0 {
-                first_norm = norm;
-                if self.eta_age < 5 && self.eta * norm <= 1e-2 {
-                    return self.accept(state);
-                }
-            }
+            // No early acceptance from a contraction estimate (the simplified-Newton rule
+            // eta * |correction| <= kappa, Hairer & Wanner IV.8): the max-norm ratio of
+            // successive corrections follows the fast modes and underestimates the slow
+            // contraction of a stale matrix (the mesh stiffness drifts with the mesh
+            // phase); it accepted steps short of the tolerance. The correction itself
+            // must be within tolerance.
             let theta = norm / last_norm;
             last_norm = norm;
-            if it >= 1 && theta < 1.0 {
-                self.eta = (theta / (1.0 - theta)).max(1e-8);
-                self.eta_age = 0;
-                // the same rule within the step: the error left after this correction is
-                // about eta * norm (positions and multipliers together)
-                if self.eta * norm <= 1e-1 {
-                    return self.accept(state);
-                }
-            }
             // slow or diverging with an old matrix: refresh it at the current iterate
             if self.opts.reuse_jacobian && !fresh && (theta > 0.5 || it >= 4) {
                 self.factor(state, coeffs, it + 1)?;
@@ -585,15 +573,22 @@ impl<'m> GeneralizedAlpha<'m> {
         };
         let mut all = self.forces.clone();
         all.extend_from_slice(&self.phi);
-        let worst = self.worst(&all, weights);
+        let top = super::diagnose::largest(&all, weights, 3);
+        let worst = top
+            .iter()
+            .map(|&(i, v)| Contributor {
+                equation: model.describe_unknown(i),
+                value: v,
+            })
+            .collect();
+        let unknowns: Vec<usize> = top.iter().map(|&(i, _)| i).collect();
+        let hint = super::diagnose::step_hint(model, state, &unknowns, h);
         Err(SolveError::NewtonDiverged {
             t: state.t,
             iterations: self.opts.max_iterations,
             residual: residual_norm,
             worst,
-            hint: format!(
-                "try a smaller step than h = {h:.3e} s, or check the stiffness and damping of the elements acting on the listed equations"
-            ),
+            hint,
         })
     }
 
@@ -605,7 +600,12 @@ impl<'m> GeneralizedAlpha<'m> {
 
     /// Local error estimate of the last step (weighted max norm; <= 1 is within tolerance):
     /// the Newmark-family displacement error `(beta - 1/6) h^2 (vdot_{n+1} - vdot_n)`.
-    fn local_error(&self, state: &State, h: f64, a: &AdaptiveStep) -> (f64, Vec<Contributor>) {
+    fn local_error(
+        &self,
+        state: &State,
+        h: f64,
+        a: &AdaptiveStep,
+    ) -> (f64, Vec<Contributor>, Vec<usize>) {
         let c = (self.beta - 1.0 / 6.0).abs() * h * h;
         let n_dof = self.model.n_dof();
         let mut errs = vec![0.0; n_dof];
@@ -616,7 +616,12 @@ impl<'m> GeneralizedAlpha<'m> {
             errs[i] = e / w;
             worst = worst.max(errs[i].abs());
         }
-        (worst, self.worst(&errs, |_| 1.0))
+        let top = super::diagnose::largest(&errs, |_| 1.0, 3);
+        (
+            worst,
+            self.worst(&errs, |_| 1.0),
+            top.into_iter().map(|(i, _)| i).collect(),
+        )
     }
 
     /// Integrate from `state.t` to `t_end`, calling `observer` after every accepted step.
@@ -656,9 +661,10 @@ impl<'m> GeneralizedAlpha<'m> {
                 let mut h = self.h.min(a.h_max);
                 while state.t < t_end - 1e-12 * t_end.abs().max(1.0) {
                     let h_try = h.min(t_end - state.t);
+                    let it0 = self.stats.iterations;
                     match self.step(state, h_try) {
                         Ok(()) => {
-                            let (err, worst) = self.local_error(state, h_try, &a);
+                            let (err, worst, unknowns) = self.local_error(state, h_try, &a);
                             if err > 1.0 {
                                 // reject: back to the previous state
                                 state.clone_from(&self.prev);
@@ -671,7 +677,16 @@ impl<'m> GeneralizedAlpha<'m> {
                                         t: state.t,
                                         h: h_try,
                                         h_min: a.h_min,
+                                        iterations: self.stats.iterations - it0,
+                                        residual: err,
                                         worst,
+                                        hint: format!(
+                                            "the local error stays above the tolerance (abs_tol {:.1e}) at the minimum step; {}",
+                                            a.abs_tol,
+                                            super::diagnose::step_hint(
+                                                self.model, state, &unknowns, h_try
+                                            )
+                                        ),
                                     });
                                 }
                                 continue;
@@ -689,14 +704,23 @@ impl<'m> GeneralizedAlpha<'m> {
                             self.stats.rejected += 1;
                             if h_try <= a.h_min {
                                 return Err(match e {
-                                    SolveError::NewtonDiverged { worst, .. } => {
-                                        SolveError::StepSizeUnderflow {
-                                            t: state.t,
-                                            h: h_try,
-                                            h_min: a.h_min,
-                                            worst,
-                                        }
-                                    }
+                                    SolveError::NewtonDiverged {
+                                        worst,
+                                        iterations,
+                                        residual,
+                                        hint,
+                                        ..
+                                    } => SolveError::StepSizeUnderflow {
+                                        t: state.t,
+                                        h: h_try,
+                                        h_min: a.h_min,
+                                        iterations,
+                                        residual,
+                                        worst,
+                                        hint: format!(
+                                            "Newton fails even at the minimum step: {hint}"
+                                        ),
+                                    },
                                     other => other,
                                 });
                             }
