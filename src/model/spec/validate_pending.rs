@@ -14,6 +14,12 @@ fn spin_axis(b: &BodySpec) -> Vector3<f64> {
 /// Most beam elements a flexible line may be meshed into (the reference shaft line has
 /// 436; 10 000 compile in about 2 s and 0.4 GB).
 pub const MAX_LINE_ELEMENTS: usize = 10_000;
+/// Most modes a flexible line may keep.
+pub const MAX_LINE_MODES: usize = 500;
+/// Highest accepted modal cutoff frequency (Hz).
+pub const MAX_CUTOFF_HZ: f64 = 1e6;
+/// Highest accepted density of a line segment (kg/m^3; osmium is 22 590).
+pub const MAX_DENSITY: f64 = 1e5;
 
 impl ModelSpec {
     pub(super) fn check_gear_mesh(&self, n: &Names<'_>, g: &GearMeshSpec) -> R {
@@ -169,6 +175,16 @@ impl ModelSpec {
                         pos(k, &f.name, &w(what), v)?;
                     }
                     bore(k, &f.name, s.inner_diameter, s.outer_diameter)?;
+                    if s.density > MAX_DENSITY {
+                        return Err(invalid(
+                            k,
+                            &f.name,
+                            w(&format!(
+                                "density {:.3e} kg/m^3 is above {MAX_DENSITY:.0e} kg/m^3 (denser than any material)",
+                                s.density
+                            )),
+                        ));
+                    }
                 }
                 // the line is meshed with the smallest element length everywhere: bound
                 // the element count (a typo such as 1e-6 m would otherwise allocate a
@@ -249,9 +265,30 @@ impl ModelSpec {
         for s in &f.supports {
             station("support", &s.name, s.station, lo, hi, nodes.as_deref())?;
         }
+        // bounds on what the reduction keeps: every retained mode is a dense column of the
+        // line's DOFs (a cutoff of 2.5e302 Hz kept all 2600 modes of the reference line,
+        // 0.6 GB)
         match f.modes {
+            ModeSelection::Count(n) if n > MAX_LINE_MODES => {
+                return Err(invalid(
+                    k,
+                    &f.name,
+                    format!("modes {n}: at most {MAX_LINE_MODES} modes per line"),
+                ));
+            }
             ModeSelection::Count(_) => {}
-            ModeSelection::Cutoff(c) => pos(k, &f.name, "cutoff_frequency", c)?,
+            ModeSelection::Cutoff(c) => {
+                pos(k, &f.name, "cutoff_frequency", c)?;
+                if c > MAX_CUTOFF_HZ {
+                    return Err(invalid(
+                        k,
+                        &f.name,
+                        format!(
+                            "cutoff_frequency {c:.3e} Hz is above {MAX_CUTOFF_HZ:.0e} Hz (it would keep every mode); give a frequency or a mode count"
+                        ),
+                    ));
+                }
+            }
         }
         if !(f.modal_damping.is_finite() && (0.0..1.0).contains(&f.modal_damping)) {
             return Err(invalid(
