@@ -107,8 +107,9 @@ impl Chart {
         self
     }
 
-    /// Write `STEM.svg` and `STEM.png` (1200 x 700 px).
-    pub fn write(&self, stem: &Path) -> Result<(), PlotError> {
+    /// Write `STEM.svg` and `STEM.png` (1200 x 700 px); returns their paths as written
+    /// (svg, png) for the command's file list.
+    pub fn write(&self, stem: &Path) -> Result<[String; 2], PlotError> {
         register_font();
         let (x_range, y_range) = self.ranges()?;
         let svg_path = stem.with_extension("svg");
@@ -148,10 +149,14 @@ impl Chart {
         std::fs::rename(&tmp, &png_path).map_err(|source| {
             let _ = std::fs::remove_file(&tmp);
             PlotError::Io {
-                path: png_path,
+                path: png_path.clone(),
                 source,
             }
-        })
+        })?;
+        Ok([
+            svg_path.display().to_string(),
+            png_path.display().to_string(),
+        ])
     }
 
     fn ranges(&self) -> Result<(std::ops::Range<f64>, std::ops::Range<f64>), PlotError> {

@@ -135,11 +135,11 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
             );
         }
         let stem = dir.join("campbell");
-        chart
-            .write(&stem)
-            .map_err(|e| CliError::Output(e.to_string()))?;
-        files.push(stem.with_extension("svg").display().to_string());
-        files.push(stem.with_extension("png").display().to_string());
+        files.extend(
+            chart
+                .write(&stem)
+                .map_err(|e| CliError::Output(e.to_string()))?,
+        );
     }
     if a.json {
         return print_json(&json!({

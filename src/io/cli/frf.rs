@@ -176,11 +176,11 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
                 chart = chart.series(Series::new(c.name.clone(), r.frequencies_hz.clone(), y));
             }
             let stem = dir.join(stem);
-            chart
-                .write(&stem)
-                .map_err(|e| CliError::Output(e.to_string()))?;
-            files.push(stem.with_extension("svg").display().to_string());
-            files.push(stem.with_extension("png").display().to_string());
+            files.extend(
+                chart
+                    .write(&stem)
+                    .map_err(|e| CliError::Output(e.to_string()))?,
+            );
         }
     }
     if a.json {

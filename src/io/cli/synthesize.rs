@@ -133,11 +133,11 @@ fn write_outputs(dir: &Path, r: &SynthesisResult) -> Result<Vec<String>, CliErro
         ("positions", pos),
     ] {
         let s = dir.join(format!("synthesis_{stem}"));
-        chart
-            .write(&s)
-            .map_err(|e| CliError::Output(e.to_string()))?;
-        files.push(s.with_extension("svg").display().to_string());
-        files.push(s.with_extension("png").display().to_string());
+        files.extend(
+            chart
+                .write(&s)
+                .map_err(|e| CliError::Output(e.to_string()))?,
+        );
     }
     Ok(files)
 }

@@ -235,10 +235,7 @@ pub fn write_histories(dir: &Path, runs: &[(&str, &Recorder)]) -> Result<Vec<Str
         }
         let stem = dir.join(file_stem(channel));
         match chart.write(&stem) {
-            Ok(()) => {
-                files.push(stem.with_extension("svg").display().to_string());
-                files.push(stem.with_extension("png").display().to_string());
-            }
+            Ok(paths) => files.extend(paths),
             // a channel that is NaN throughout has nothing to draw; its CSV column says so
             Err(crate::io::plot::PlotError::Empty(_)) => {}
             Err(e) => return Err(CliError::Output(e.to_string())),
