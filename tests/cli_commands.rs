@@ -3,22 +3,13 @@
 //! output files), and an interrupted run leaving the previous complete file.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
+#[path = "common/cli.rs"]
+mod common;
 #[path = "bad_scenarios/corpus.rs"]
 mod corpus;
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_driveline"))
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::{bin, run, text};
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("driveline_cli_{name}_{}", std::process::id()));

@@ -10,24 +10,10 @@ use driveline::analyses::torsional::{self, ModalModel};
 use driveline::analyses::uuv;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_driveline"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let o = run(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
+#[path = "common/cli.rs"]
+mod common;
+use common::{json, run};
 
 fn fails(args: &[&str], fragment: &str) {
     let o = run(args);
@@ -46,9 +32,7 @@ fn fails(args: &[&str], fragment: &str) {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveline_cc_{name}_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::tmp("cc", name)
 }
 
 fn freqs(v: &Value) -> Vec<f64> {

@@ -2,26 +2,11 @@
 //! `synthesize` (JSON keys and values, files written, typed errors with exit code 1 and no
 //! panic). Each run is kept short (small models, few speeds, few evaluations).
 
-use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_driveline"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let o = run(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
+#[path = "common/cli.rs"]
+mod common;
+use common::{json, run};
 
 fn fails(args: &[&str], needle: &str) {
     let o = run(args);
@@ -32,12 +17,7 @@ fn fails(args: &[&str], needle: &str) {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "driveline_cli_linear_{name}_{}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::tmp("cli_linear", name)
 }
 
 #[test]
