@@ -221,7 +221,7 @@ fn limits_text(
             .coupling_joints
             .iter()
             .find(|c| c.name == ca.name)
-            .and_then(|c| c.limits.clone());
+            .and_then(|c| c.limits);
         s += &format!(
             "  coupling joint {:<6} {:>10} {:>14} {:>14}   allowed\n",
             ca.name, "", names.0, names.1
