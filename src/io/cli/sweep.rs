@@ -307,7 +307,10 @@ pub fn compute(spec: &ModelSpec, def: &SweepDef, idx: &[usize]) -> Result<Vec<Sw
     idx.par_iter()
         .map(|&i| {
             let (iv, so) = def.indices(i);
-            let (_, c, j, f) = per_value.iter().find(|p| p.0 == iv).expect("computed");
+            let (_, c, j, f) = per_value
+                .iter()
+                .find(|p| p.0 == iv)
+                .ok_or_else(|| format!("point {i}: value {iv} has no chain"))?;
             let mut p = SweepPoint {
                 index: i,
                 value: def.values[iv],
@@ -392,11 +395,13 @@ pub fn execute(a: &SweepArgs) -> Result<(), CliError> {
         }
         merge(docs).map_err(|e| bad(format!("sweep --merge: {e}")))?
     } else {
-        let name = a.scenario.as_deref().expect("clap requires it");
+        // clap requires these without --merge; a library caller gets an error, not a panic
+        let missing = |what: &str| bad(format!("sweep needs {what} (or --merge FILES)"));
+        let name = a.scenario.as_deref().ok_or_else(|| missing("a SCENARIO"))?;
         let sc = Scenario::open(name)?;
-        let param = a.param.clone().expect("clap requires it");
+        let param = a.param.clone().ok_or_else(|| missing("--param"))?;
         let values = parse_values(
-            a.values.as_deref().expect("clap requires it"),
+            a.values.as_deref().ok_or_else(|| missing("--values"))?,
             a.unit.as_deref(),
             dim_of(&param),
         )
