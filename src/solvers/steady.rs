@@ -18,10 +18,11 @@
 use crate::assembly::{JacobianRequest, Workspace, assemble};
 use crate::elements::Coefficients;
 use crate::error::{Contributor, SolveError};
-use crate::math::rotation::{rotate_left, skew};
+use crate::math::rotation::skew;
 use crate::math::sparse::{LuFailure, SparseLu, SparsePattern};
 use crate::model::Model;
 use crate::nodes::NodeKind;
+use crate::solvers::config::{retract, retract_scaled};
 use crate::state::State;
 use nalgebra::Vector3;
 
@@ -91,30 +92,6 @@ fn steady_velocity(model: &Model, reference: &State, pat: &Pattern, s: f64, stat
     }
     state.vdot.fill(0.0);
     state.a.fill(0.0);
-}
-
-/// Apply the correction `f dq` to `state` as a left increment of each rigid orientation
-/// (`R <- exp(f dq) R`) and an addition to positions and linear coordinates.
-fn increment_scaled(model: &Model, dq: &[f64], f: f64, state: &mut State) {
-    for node in model.nodes() {
-        let o = node.dof_offset;
-        match node.kind {
-            NodeKind::Rigid => {
-                let p = &mut state.rigid[node.config_offset];
-                p.position += Vector3::new(dq[o], dq[o + 1], dq[o + 2]) * f;
-                p.orientation = rotate_left(
-                    &(Vector3::new(dq[o + 3], dq[o + 4], dq[o + 5]) * f),
-                    &p.orientation,
-                );
-            }
-            NodeKind::Linear { n } => {
-                let c = node.config_offset;
-                for i in 0..n {
-                    state.linear[c + i] += f * dq[o + i];
-                }
-            }
-        }
-    }
 }
 
 /// Solve for the steady state in place. `state` holds the initial guess: the train at its
@@ -386,32 +363,33 @@ pub fn solve_steady(
         // Backtracking: while far from the solution, halve the correction until the
         // largest residual force drops (a guess with gears inside their backlash makes
         // full Newton steps cycle between the flanks). Near the solution the full step is
-        // always taken: its residual is round-off.
+        // always taken: its residual is round-off. Each correction is a left increment of
+        // the current configuration, the perturbation the element Jacobians are taken for.
+        // (Accumulating a total increment from the start and retracting exp(dq) R0 instead
+        // mixes the tilt directions by the SO(3) Jacobian of the accumulated spin phase,
+        // J_l(dq), and Newton converges only linearly: a 0.33 rad phase gave a contraction
+        // of (1 - cos 0.33) / 0.33 = 0.16.)
         let r0 = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
         if step > 1e-8 {
+            let mut f_step = 1.0;
             let mut best = (f64::INFINITY, 1.0);
-            let mut lambda_step = 1.0;
+            let mut trial = state.clone();
             for _ in 0..7 {
-                let mut trial = state.clone();
-                increment_scaled(model, &rhs[..n_dof], lambda_step, &mut trial);
+                retract_scaled(model, state, &rhs[..n_dof], f_step, &mut trial);
                 for m in 0..n_mult {
-                    trial.lambda[m] += lambda_step * rhs[n_dof + m];
+                    trial.lambda[m] = state.lambda[m] + f_step * rhs[n_dof + m];
                 }
-                let st = if prescribed {
-                    s
-                } else {
-                    s + lambda_step * rhs[n]
-                };
+                let st = if prescribed { s } else { s + f_step * rhs[n] };
                 steady_velocity(model, &reference, &pat, st, &mut trial);
                 assemble(model, &trial, &mut ws, &mut forces, &mut phi, None);
                 let r = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
                 if r < best.0 {
-                    best = (r, lambda_step);
+                    best = (r, f_step);
                 }
                 if r < r0 {
                     break;
                 }
-                lambda_step *= 0.5;
+                f_step *= 0.5;
             }
             if best.1 < 1.0 {
                 rhs.iter_mut().for_each(|x| *x *= best.1);
@@ -421,12 +399,8 @@ pub fn solve_steady(
         if !prescribed {
             phase += vdir.iter().zip(&rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
         }
-        // Each correction is a left increment of the current configuration, the
-        // perturbation the element Jacobians are taken for. (Accumulating a total increment
-        // from the start and retracting exp(dq) R0 instead mixes the tilt directions by the
-        // SO(3) Jacobian of the accumulated spin phase, J_l(dq), and Newton converges only
-        // linearly: a 0.33 rad phase gave a contraction of (1 - cos 0.33) / 0.33 = 0.16.)
-        increment_scaled(model, &rhs[..n_dof], 1.0, state);
+        let current = state.clone();
+        retract(model, &current, &rhs[..n_dof], state);
         for m in 0..n_mult {
             state.lambda[m] += rhs[n_dof + m];
         }

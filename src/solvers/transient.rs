@@ -20,13 +20,10 @@
 use crate::assembly::{JacobianRequest, Workspace, assemble};
 use crate::elements::Coefficients;
 use crate::error::{Contributor, SolveError};
-use crate::math::rotation::rotate_left;
 use crate::math::sparse::{LuFailure, SparseLu};
 use crate::model::Model;
-use crate::nodes::NodeKind;
-use crate::solvers::config::retract;
+use crate::solvers::config::{retract, retract_scaled};
 use crate::state::State;
-use nalgebra::Vector3;
 
 /// Adaptive step-size control on the local error of the positions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -732,29 +729,5 @@ impl<'m> GeneralizedAlpha<'m> {
             }
         }
         Ok(self.stats)
-    }
-}
-
-/// `state`'s configuration `= reference o exp(h dq)`.
-fn retract_scaled(model: &Model, reference: &State, dq: &[f64], h: f64, state: &mut State) {
-    for node in model.nodes() {
-        let o = node.dof_offset;
-        match node.kind {
-            NodeKind::Rigid => {
-                let r = &reference.rigid[node.config_offset];
-                let p = &mut state.rigid[node.config_offset];
-                p.position = r.position + Vector3::new(dq[o], dq[o + 1], dq[o + 2]) * h;
-                p.orientation = rotate_left(
-                    &(Vector3::new(dq[o + 3], dq[o + 4], dq[o + 5]) * h),
-                    &r.orientation,
-                );
-            }
-            NodeKind::Linear { n } => {
-                let c = node.config_offset;
-                for i in 0..n {
-                    state.linear[c + i] = reference.linear[c + i] + h * dq[o + i];
-                }
-            }
-        }
     }
 }
