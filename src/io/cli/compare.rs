@@ -12,6 +12,7 @@ use crate::analyses::suspension_full::{
 };
 use crate::io::report::SteadyStateReport;
 use crate::io::scenario::Scenario;
+use crate::model::Model;
 use crate::state::State;
 use serde::Serialize;
 use serde_json::json;
@@ -298,18 +299,21 @@ fn limits_text(
 /// The suspension modes of a scenario whose case sits on the paper's isolator layout
 /// (closed form, coupled 6x6 and full model about the direct steady state `state`);
 /// `None` for a hard-mounted case.
-fn suspension(sc: &Scenario, state: &State) -> Result<Option<SuspensionComparison>, CliError> {
+fn suspension(
+    sc: &Scenario,
+    model: &Model,
+    state: &State,
+) -> Result<Option<SuspensionComparison>, CliError> {
     let Ok(layout) = read_layout(&sc.spec, "case") else {
         return Ok(None);
     };
-    let model = sc.compile()?;
     let fail = |e: String| CliError::Solve(format!("{}: suspension modes: {e}", sc.file));
-    let asm = assembly_inertia(&sc.spec, &model, state, "case").map_err(|e| fail(e.to_string()))?;
+    let asm = assembly_inertia(&sc.spec, model, state, "case").map_err(|e| fail(e.to_string()))?;
     compare_solved(
         &sc.spec,
         &layout,
         &asm,
-        Some((&model, state)),
+        Some((model, state)),
         &SuspensionStudy::default(),
     )
     .map(Some)
@@ -323,16 +327,18 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
     let nb = a.b.clone().unwrap_or_else(|| "resilient".into());
     let sa = Scenario::open(&na)?;
     let sb = Scenario::open(&nb)?;
-    let (da, ra, state_a, wa) = super::steady::solve(&sa)?;
-    let (db, rb, state_b, wb) = super::steady::solve(&sb)?;
-    let suspensions = [suspension(&sa, &state_a)?, suspension(&sb, &state_b)?];
+    let (ma, mb) = (sa.compile()?, sb.compile()?);
+    let (da, ra, state_a, wa) = super::steady::solve(&sa, &ma)?;
+    let (db, rb, state_b, wb) = super::steady::solve(&sb, &mb)?;
+    let suspensions = [
+        suspension(&sa, &ma, &state_a)?,
+        suspension(&sb, &mb, &state_b)?,
+    ];
     let direct = rows(&da, &db);
     let mut transient = None;
     let mut steps = 0usize;
     let mut files = Vec::new();
     if !a.no_transient {
-        let ma = sa.compile()?;
-        let mb = sb.compile()?;
         let ta = integrate(&sa, &ma, sa.spec.analysis.end_time, a.json)?;
         let tb = integrate(&sb, &mb, sb.spec.analysis.end_time, a.json)?;
         steps = ta.stats.steps + tb.stats.steps;

@@ -49,7 +49,7 @@ pub(crate) fn linear_model(
     let state = if rest {
         State::initial(&model)
     } else {
-        super::steady::solve(sc)?.2
+        super::steady::solve(sc, &model)?.2
     };
     let lin = linearize(&model, &state, &LinearizeOptions::default())
         .map_err(|e| CliError::Solve(format!("{}: linearisation failed: {e}", sc.file)))?;

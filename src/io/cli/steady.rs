@@ -4,6 +4,7 @@
 use super::{CliError, print_json};
 use crate::io::report::SteadyStateReport;
 use crate::io::scenario::Scenario;
+use crate::model::Model;
 use crate::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
 use crate::state::State;
 use serde_json::json;
@@ -69,9 +70,12 @@ fn write_tables(
     Ok(files)
 }
 
-/// Direct steady state of a scenario: `(report, solver report, wall time s)`.
-pub fn solve(sc: &Scenario) -> Result<(SteadyStateReport, SteadyReport, State, f64), CliError> {
-    let model = sc.compile()?;
+/// Direct steady state of a scenario and its compiled `model`: `(report, solver report,
+/// state, wall time s)`.
+pub fn solve(
+    sc: &Scenario,
+    model: &Model,
+) -> Result<(SteadyStateReport, SteadyReport, State, f64), CliError> {
     let t0 = std::time::Instant::now();
     let mut state = State::initial(&model);
     let mut opts = SteadyOptions::default();
@@ -95,7 +99,7 @@ pub fn solve(sc: &Scenario) -> Result<(SteadyStateReport, SteadyReport, State, f
 /// Run `steady`.
 pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
     let sc = Scenario::open(&a.scenario)?;
-    let (report, rep, _, wall) = solve(&sc)?;
+    let (report, rep, _, wall) = solve(&sc, &sc.compile()?)?;
     let doc = json!({
             "scenario": sc.spec.name,
             "file": sc.file,
