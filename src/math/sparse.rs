@@ -95,15 +95,36 @@ pub enum LuFailure {
     OutOfMemory,
 }
 
-/// Sparse LU with a fixed pattern: symbolic analysis once, numeric factorisation per call.
+/// Sparse LU with a fixed pattern: symbolic analysis once per distinct set of nonzero
+/// entries, numeric factorisation per call.
+///
+/// Entries that are exactly zero in the values being factorised are dropped before the
+/// analysis (the diagonal is always kept). The model's pattern is the union of everything
+/// an element may ever touch, and most of it is zero in a given state: the torsional chain
+/// of 100 disks has 19 228 pattern entries of which 2 686 are nonzero (a spring's 6x6 blocks
+/// with only the spin-axis terms set, a body's mass block that is diagonal). Factorising the
+/// nonzeros only is the same matrix, exactly, at a fraction of the fill, so the repeated
+/// triangular solves of a reused factorisation cost a fraction too. The analysis is
+/// redone only when the set of nonzeros changes between factorisations.
 pub struct SparseLu {
     pattern: SparsePattern,
-    symbolic: SymbolicLu<usize>,
+    /// Position in the full pattern of each entry factorised, with its pattern.
+    active: Option<ActivePattern>,
+    kept_scratch: Vec<usize>,
+    reduced_values: Vec<f64>,
     numeric: NumericLu<usize, f64>,
     factor_scratch: MemBuffer,
     solve_scratch: MemBuffer,
     factored: bool,
+    analyses: usize,
     par: Par,
+}
+
+/// The nonzero sub-pattern a factorisation was analysed for.
+struct ActivePattern {
+    kept: Vec<usize>,
+    pattern: SparsePattern,
+    symbolic: SymbolicLu<usize>,
 }
 
 impl std::fmt::Debug for SparseLu {
@@ -111,35 +132,44 @@ impl std::fmt::Debug for SparseLu {
         f.debug_struct("SparseLu")
             .field("n", &self.pattern.n)
             .field("nnz", &self.pattern.nnz())
+            .field("factored_nnz", &self.active.as_ref().map(|a| a.kept.len()))
             .field("factored", &self.factored)
             .finish()
     }
 }
 
 impl SparseLu {
-    /// Symbolic analysis of `pattern` (fill-reducing ordering, elimination structure).
-    pub fn new(pattern: SparsePattern) -> Result<Self, LuFailure> {
-        // Sequential: the systems here are small enough that threads cost more than they
-        // save (rust-deps.md: 1.77 ms sequential vs 2.36 ms on 2 threads for n = 300).
-        let par = Par::Seq;
-        let symbolic = factorize_symbolic_lu(pattern.symbolic(), LuSymbolicParams::default())
-            .map_err(|_| LuFailure::OutOfMemory)?;
-        let factor_req = symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default());
-        let solve_req = symbolic.solve_in_place_scratch::<f64>(1, par);
-        Ok(Self {
+    /// A solver for matrices in `pattern` (the analysis waits for the first values).
+    pub fn new(pattern: SparsePattern) -> Self {
+        Self {
             pattern,
-            symbolic,
+            active: None,
+            kept_scratch: Vec::new(),
+            reduced_values: Vec::new(),
             numeric: NumericLu::new(),
-            factor_scratch: MemBuffer::new(StackReq::any_of(&[factor_req])),
-            solve_scratch: MemBuffer::new(solve_req),
+            factor_scratch: MemBuffer::new(StackReq::EMPTY),
+            solve_scratch: MemBuffer::new(StackReq::EMPTY),
             factored: false,
-            par,
-        })
+            analyses: 0,
+            // Sequential: the systems here are small enough that threads cost more than
+            // they save (rust-deps.md: 1.77 ms sequential vs 2.36 ms on 2 threads, n = 300).
+            par: Par::Seq,
+        }
     }
 
     /// The pattern the values must follow.
     pub fn pattern(&self) -> &SparsePattern {
         &self.pattern
+    }
+
+    /// Entries of the last factorisation (the nonzeros and the diagonal), if any.
+    pub fn factored_nnz(&self) -> Option<usize> {
+        self.active.as_ref().map(|a| a.kept.len())
+    }
+
+    /// Symbolic analyses done so far (one per distinct set of nonzeros factorised).
+    pub fn analyses(&self) -> usize {
+        self.analyses
     }
 
     /// Numeric factorisation of the matrix with `values` in [`Self::pattern`] order.
@@ -150,9 +180,29 @@ impl SparseLu {
                 index: Some(self.pattern.row_idx[k]),
             });
         }
-        let a = SparseColMatRef::new(self.pattern.symbolic(), values);
+        let p = &self.pattern;
+        self.kept_scratch.clear();
+        for c in 0..p.n {
+            for k in p.col_ptr[c]..p.col_ptr[c + 1] {
+                if values[k] != 0.0 || p.row_idx[k] == c {
+                    self.kept_scratch.push(k);
+                }
+            }
+        }
+        if self
+            .active
+            .as_ref()
+            .is_none_or(|a| a.kept != self.kept_scratch)
+        {
+            self.analyse()?;
+        }
+        let active = self.active.as_ref().expect("analysed above");
+        self.reduced_values.clear();
+        self.reduced_values
+            .extend(active.kept.iter().map(|&k| values[k]));
+        let a = SparseColMatRef::new(active.pattern.symbolic(), &self.reduced_values);
         let stack = MemStack::new(&mut self.factor_scratch);
-        match self.symbolic.factorize_numeric_lu(
+        match active.symbolic.factorize_numeric_lu(
             &mut self.numeric,
             a,
             self.par,
@@ -170,6 +220,44 @@ impl SparseLu {
         }
     }
 
+    /// Symbolic analysis (fill-reducing ordering, elimination structure) of the entries in
+    /// `kept_scratch`.
+    fn analyse(&mut self) -> Result<(), LuFailure> {
+        self.active = None;
+        let p = &self.pattern;
+        let kept = std::mem::take(&mut self.kept_scratch);
+        let mut col_ptr = Vec::with_capacity(p.n + 1);
+        let mut row_idx = Vec::with_capacity(kept.len());
+        col_ptr.push(0);
+        let mut next = 0;
+        for c in 0..p.n {
+            while next < kept.len() && kept[next] < p.col_ptr[c + 1] {
+                row_idx.push(p.row_idx[kept[next]]);
+                next += 1;
+            }
+            col_ptr.push(row_idx.len());
+        }
+        let pattern = SparsePattern {
+            n: p.n,
+            col_ptr,
+            row_idx,
+        };
+        let symbolic = factorize_symbolic_lu(pattern.symbolic(), LuSymbolicParams::default())
+            .map_err(|_| LuFailure::OutOfMemory)?;
+        let factor_req = symbolic.factorize_numeric_lu_scratch::<f64>(self.par, Default::default());
+        let solve_req = symbolic.solve_in_place_scratch::<f64>(1, self.par);
+        self.factor_scratch = MemBuffer::new(factor_req);
+        self.solve_scratch = MemBuffer::new(solve_req);
+        self.numeric = NumericLu::new();
+        self.analyses += 1;
+        self.active = Some(ActivePattern {
+            kept,
+            pattern,
+            symbolic,
+        });
+        Ok(())
+    }
+
     /// Whether a valid factorisation is held.
     pub fn is_factored(&self) -> bool {
         self.factored
@@ -178,10 +266,10 @@ impl SparseLu {
     /// Solve `A x = b` in place. Returns `Err` with the first non-finite unknown if the
     /// factorisation was numerically singular (faer does not stop on a zero pivot).
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LuFailure> {
-        if !self.factored {
+        let Some(active) = self.active.as_ref().filter(|_| self.factored) else {
             return Err(LuFailure::Singular { index: None });
-        }
-        let lu = LuRef::new_unchecked(&self.symbolic, &self.numeric);
+        };
+        let lu = LuRef::new_unchecked(&active.symbolic, &self.numeric);
         let n = rhs.len();
         let mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
         let stack = MemStack::new(&mut self.solve_scratch);
@@ -190,5 +278,75 @@ impl SparseLu {
             Some(i) => Err(LuFailure::Singular { index: Some(i) }),
             None => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A full n x n pattern (the values set some of its entries exactly zero).
+    fn full_pattern(n: usize) -> SparsePattern {
+        let entries: Vec<(usize, usize)> =
+            (0..n).flat_map(|r| (0..n).map(move |c| (r, c))).collect();
+        SparsePattern::from_entries(n, &entries)
+    }
+
+    fn values_of(p: &SparsePattern, dense: &[[f64; 4]; 4]) -> Vec<f64> {
+        let mut v = vec![0.0; p.nnz()];
+        for c in 0..p.n() {
+            for k in p.col_ptr()[c]..p.col_ptr()[c + 1] {
+                v[k] = dense[p.row_indices()[k]][c];
+            }
+        }
+        v
+    }
+
+    /// Solving with the exact zeros dropped gives the dense solution (checked by the
+    /// residual A x - b, independent of the factorisation), and the analysis is redone only
+    /// when the set of nonzeros changes.
+    #[test]
+    fn dropping_exact_zeros_solves_the_same_system() {
+        let p = full_pattern(4);
+        // a KKT-like matrix: zero diagonal in the last row, zeros off the diagonal
+        let a1 = [
+            [4.0, 0.0, 1.0, 1.0],
+            [0.0, 3.0, 0.0, 2.0],
+            [1.0, 0.0, 5.0, 0.0],
+            [1.0, 2.0, 0.0, 0.0],
+        ];
+        let mut a2 = a1;
+        a2[0][1] = 0.5; // one more nonzero: a new analysis
+        let b = [1.0, -2.0, 3.0, 0.5];
+        let mut lu = SparseLu::new(p.clone());
+        for (a, analyses) in [(a1, 1), (a1, 1), (a2, 2), (a2, 2)] {
+            lu.factor(&values_of(&p, &a)).unwrap();
+            let mut x = b.to_vec();
+            lu.solve_in_place(&mut x).unwrap();
+            for r in 0..4 {
+                let ax: f64 = (0..4).map(|c| a[r][c] * x[c]).sum();
+                assert!((ax - b[r]).abs() < 1e-14, "row {r}: {ax} vs {}", b[r]);
+            }
+            assert_eq!(lu.analyses(), analyses);
+        }
+        // the nonzeros plus the (kept) zero diagonal of the last row
+        let nonzeros = a2.iter().flatten().filter(|v| **v != 0.0).count();
+        assert_eq!(lu.factored_nnz(), Some(nonzeros + 1));
+    }
+
+    /// A matrix singular in its nonzero structure is reported, not solved.
+    #[test]
+    fn structurally_singular_values_are_reported() {
+        let p = full_pattern(4);
+        let a = [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let mut lu = SparseLu::new(p.clone());
+        let r = lu.factor(&values_of(&p, &a));
+        let solved = r.is_ok() && lu.solve_in_place(&mut [1.0; 4]).is_ok();
+        assert!(!solved, "a zero row must not solve");
     }
 }

@@ -47,8 +47,7 @@ pub fn solve_static(
     let n_dof = model.n_dof();
     let n_mult = model.n_multipliers();
     let mut ws = Workspace::new(model);
-    let mut lu = SparseLu::new(model.pattern().clone())
-        .map_err(|_| SolveError::InvalidOptions("out of memory".into()))?;
+    let mut lu = SparseLu::new(model.pattern().clone());
     let mut values = vec![0.0; model.pattern().nnz()];
     let mut forces = vec![0.0; n_dof];
     let mut phi = vec![0.0; n_mult];

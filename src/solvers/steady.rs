@@ -148,8 +148,7 @@ pub fn solve_steady(
             bpat.index(base.row_indices()[k], c).unwrap_or(0)
         })
         .collect();
-    let mut lu = SparseLu::new(bpat.clone())
-        .map_err(|_| SolveError::InvalidOptions("out of memory".into()))?;
+    let mut lu = SparseLu::new(bpat.clone());
     let mut ws = Workspace::new(model);
     let mut kvals = vec![0.0; base.nnz()];
     let mut cvals = vec![0.0; base.nnz()];

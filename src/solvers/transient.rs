@@ -172,12 +172,7 @@ impl<'m> GeneralizedAlpha<'m> {
             }
         }
         let (alpha_m, alpha_f, gamma, beta) = alpha_parameters(opts.rho_inf);
-        let lu = SparseLu::new(model.pattern().clone()).map_err(|_| SolveError::Singular {
-            t: 0.0,
-            iteration: 0,
-            equation: "symbolic factorisation".into(),
-            hint: "out of memory".into(),
-        })?;
+        let lu = SparseLu::new(model.pattern().clone());
         let n = model.n_unknowns();
         let diag = (0..n)
             .map(|i| model.pattern().index(i, i).unwrap_or(0))
@@ -463,7 +458,6 @@ impl<'m> GeneralizedAlpha<'m> {
             assembled = true;
         }
         let mut last_norm = f64::INFINITY;
-        let mut residual_norm = f64::INFINITY;
         let mut last_norm_l = f64::INFINITY;
         for it in 0..self.opts.max_iterations {
             if !assembled {
@@ -493,25 +487,21 @@ impl<'m> GeneralizedAlpha<'m> {
             // from the residual is not a bound on it (it accepted steps whose true
             // correction was far above the tolerance: a 3e-9 relative speed offset at
             // tol 1e-12 on the gear pair with mesh-stiffness variation).
-            let mut est: f64 = 0.0;
-            for i in 0..n_dof {
-                let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
-                est = est.max((self.rhs[i] / self.values[self.diag[i]]).abs() / w);
-            }
-            for m in 0..n_mult {
-                est = est.max(self.phi[m].abs() / self.opts.abs_tol);
-            }
-            residual_norm = est;
             if let Err(f) = self.lu.solve_in_place(&mut self.rhs) {
                 return Err(self.singular(state.t, it, f));
             }
             self.stats.iterations += 1;
+            // (the solve rejects non-finite corrections, so plain comparisons suffice)
             let mut norm: f64 = 0.0;
+            let inv_h = 1.0 / h;
             for i in 0..n_dof {
                 let d = self.rhs[i];
                 let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
-                norm = norm.max(d.abs() / w);
-                self.dq[i] += d / h;
+                let r = d.abs() / w;
+                if r > norm {
+                    norm = r;
+                }
+                self.dq[i] += d * inv_h;
                 state.v[i] += gamma_p * d;
                 state.vdot[i] += beta_p * d;
                 state.a[i] += a_fac * d;
@@ -558,6 +548,17 @@ impl<'m> GeneralizedAlpha<'m> {
                 assembled = true;
                 last_norm = f64::INFINITY;
             }
+        }
+        // the residual the last correction was solved from, as a diagonal estimate of the
+        // correction in tolerance units (for the report only)
+        let mut residual_norm: f64 = 0.0;
+        for i in 0..n_dof {
+            let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
+            residual_norm =
+                residual_norm.max((s * self.forces[i] / self.values[self.diag[i]]).abs() / w);
+        }
+        for m in 0..n_mult {
+            residual_norm = residual_norm.max(self.phi[m].abs() / self.opts.abs_tol);
         }
         let weights = |i: usize| {
             if i < n_dof {
