@@ -53,51 +53,80 @@ pub fn assemble(
         j.values.fill(0.0);
     }
     let n_dof = model.n_dof();
-    let mut bad = None;
+    let coeffs = jacobian
+        .as_ref()
+        .map(|j| j.coeffs)
+        .unwrap_or(Coefficients::STATIC);
     for (i, e) in model.elements().iter().enumerate() {
         let l = &model.layouts[i];
         let nl = l.n_local();
-        let ctx = ElementContext::new(model, l, state);
-        let want_jac = jacobian.is_some();
-        if want_jac {
-            ws.jac[..nl * nl].fill(0.0);
+        evaluate_into(model, state, ws, i, e.as_ref(), coeffs, jacobian.is_some());
+        let (dof_rows, mult_rows) = l.global.split_at(l.n_dof);
+        for (&g, &f) in dof_rows.iter().zip(&ws.force[..l.n_dof]) {
+            forces[g] += f;
         }
-        ws.force[..l.n_dof].fill(0.0);
-        ws.phi[..l.n_mult].fill(0.0);
-        let mut out = ElementOutput {
-            force: &mut ws.force[..l.n_dof],
-            phi: &mut ws.phi[..l.n_mult],
-            jacobian: if want_jac {
-                Some(&mut ws.jac[..nl * nl])
-            } else {
-                None
-            },
-            coeffs: jacobian
-                .as_ref()
-                .map(|j| j.coeffs)
-                .unwrap_or(Coefficients::STATIC),
-            n: nl,
-        };
-        e.evaluate(&ctx, &mut out);
-        for k in 0..l.n_dof {
-            let f = ws.force[k];
-            if !f.is_finite() && bad.is_none() {
-                bad = Some(i);
-            }
-            forces[l.global[k]] += f;
-        }
-        for m in 0..l.n_mult {
-            let p = ws.phi[m];
-            if !p.is_finite() && bad.is_none() {
-                bad = Some(i);
-            }
-            phi[l.global[l.n_dof + m] - n_dof] += p;
+        for (&g, &p) in mult_rows.iter().zip(&ws.phi[..l.n_mult]) {
+            phi[g - n_dof] += p;
         }
         if let Some(j) = jacobian.as_mut() {
-            for (k, &pos) in l.jacobian_map.iter().enumerate() {
-                j.values[pos] += ws.jac[k];
+            for (&pos, &v) in l.jacobian_map.iter().zip(&ws.jac[..nl * nl]) {
+                j.values[pos] += v;
             }
         }
     }
-    bad
+    // One finiteness check of the sums instead of one per entry (a NaN or infinity
+    // propagates into the sum); only on failure are the elements re-evaluated to name the
+    // first one responsible.
+    let finite = forces.iter().chain(phi.iter()).all(|v| v.is_finite())
+        && jacobian
+            .as_ref()
+            .is_none_or(|j| j.values.iter().all(|v| v.is_finite()));
+    if finite {
+        return None;
+    }
+    (0..model.elements().len())
+        .find(|&i| {
+            let l = &model.layouts[i];
+            let nl = l.n_local();
+            let e = model.elements()[i].as_ref();
+            let want_jac = jacobian.is_some();
+            evaluate_into(model, state, ws, i, e, coeffs, want_jac);
+            let bad = |v: &f64| !v.is_finite();
+            ws.force[..l.n_dof].iter().any(bad)
+                || ws.phi[..l.n_mult].iter().any(bad)
+                || (want_jac && ws.jac[..nl * nl].iter().any(bad))
+        })
+        .or(Some(0))
+}
+
+/// Evaluate element `i` into the workspace's (zeroed) local force, residual and Jacobian.
+fn evaluate_into(
+    model: &Model,
+    state: &State,
+    ws: &mut Workspace,
+    i: usize,
+    e: &dyn crate::elements::Element,
+    coeffs: Coefficients,
+    want_jac: bool,
+) {
+    let l = &model.layouts[i];
+    let nl = l.n_local();
+    let ctx = ElementContext::new(model, l, state);
+    if want_jac {
+        ws.jac[..nl * nl].fill(0.0);
+    }
+    ws.force[..l.n_dof].fill(0.0);
+    ws.phi[..l.n_mult].fill(0.0);
+    let mut out = ElementOutput {
+        force: &mut ws.force[..l.n_dof],
+        phi: &mut ws.phi[..l.n_mult],
+        jacobian: if want_jac {
+            Some(&mut ws.jac[..nl * nl])
+        } else {
+            None
+        },
+        coeffs,
+        n: nl,
+    };
+    e.evaluate(&ctx, &mut out);
 }

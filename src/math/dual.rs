@@ -153,7 +153,7 @@ impl<const N: usize> Dual<N> {
     pub fn atan2(self, x: Self) -> Self {
         let (y0, x0) = (self.re, x.re);
         let r2 = x0 * x0 + y0 * y0;
-        let re = y0.atan2(x0);
+        let re = crate::math::real::atan2(y0, x0);
         let mut eps = [0.0; N];
         if r2 > 0.0 {
             for (i, e) in eps.iter_mut().enumerate() {

@@ -45,7 +45,19 @@ pub fn rotate_left(phi: &Vector3<f64>, q: &UnitQuaternion<f64>) -> UnitQuaternio
 /// (numerics-notes section 2): `phi + 2 pi round((prev - phi) / 2 pi)`.
 #[inline]
 pub fn unwrap_angle(raw: f64, prev: f64) -> f64 {
-    raw + 2.0 * PI * ((prev - raw) / (2.0 * PI)).round()
+    raw + 2.0 * PI * round_nearest((prev - raw) / (2.0 * PI))
+}
+
+/// `x.round()` (half away from zero) without a libm call: the x86-64 baseline has no
+/// rounding instruction, and the spin-angle unwrapping calls this in every element
+/// evaluation. Exact for |x| < 2^52; beyond that every f64 is an integer already.
+#[inline]
+pub fn round_nearest(x: f64) -> f64 {
+    if x.abs() < 4.5e15 {
+        ((x.abs() + 0.5) as u64 as f64).copysign(x)
+    } else {
+        x
+    }
 }
 
 /// Largest entry of `R^T R - I`: how far a rotation matrix is from orthonormal.
