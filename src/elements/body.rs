@@ -54,18 +54,24 @@ impl Element for BodyElement {
     fn evaluate(&self, ctx: &ElementContext<'_>, out: &mut ElementOutput<'_>) {
         let s = ctx.rigid(0);
         let r = s.orientation.to_rotation_matrix().into_inner();
-        let js = r * self.inertia * r.transpose();
         let w = s.angular_velocity;
         let al = s.angular_acceleration;
-        let jw = js * w;
-        let ja = js * al;
         let f = (ctx.gravity() - s.acceleration) * self.mass;
-        let m = -(ja + w.cross(&jw));
         out.force[..3].copy_from_slice(f.as_slice());
-        out.force[3..6].copy_from_slice(m.as_slice());
         if out.jacobian.is_none() {
+            // residual only: J_s x = R (J (R^T x)) costs less than forming J_s
+            let rt = r.transpose();
+            let jw = r * (self.inertia * (rt * w));
+            let ja = r * (self.inertia * (rt * al));
+            let m = -(ja + w.cross(&jw));
+            out.force[3..6].copy_from_slice(m.as_slice());
             return;
         }
+        let js = r * self.inertia * r.transpose();
+        let jw = js * w;
+        let ja = js * al;
+        let m = -(ja + w.cross(&jw));
+        out.force[3..6].copy_from_slice(m.as_slice());
         let c = out.coeffs;
         let wx = skew(&w);
         // d(J_s a)/dtheta = J_s a^ - (J_s a)^ ; d(w x J_s w)/dw = w^ J_s - (J_s w)^

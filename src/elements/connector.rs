@@ -65,7 +65,12 @@ impl<T: Real> MarkerKin<T> {
         Self {
             position: p.map(T::cst),
             orientation: qt,
-            rotation: qt.to_matrix(),
+            // ground markers with global axes (the common case) need no conversion
+            rotation: if *q == nalgebra::UnitQuaternion::identity() {
+                Matrix3::identity()
+            } else {
+                qt.to_matrix()
+            },
             velocity: Vector3::zeros(),
             angular_velocity: Vector3::zeros(),
             lever: Vector3::zeros(),
@@ -207,7 +212,8 @@ pub fn relative_twist<T: Real>(
     let q_rel = a.orientation.conj().mul(&b.orientation);
     let raw = q_rel.twist_angle(&axis.map(T::cst));
     let two_pi = 2.0 * std::f64::consts::PI;
-    raw + T::cst(two_pi * ((prev - raw.re()) / two_pi).round())
+    let turns = crate::math::rotation::round_nearest((prev - raw.re()) * (1.0 / two_pi));
+    raw + T::cst(two_pi * turns)
 }
 
 /// [`relative_twist`] of two markers of a model at a state, in f64.

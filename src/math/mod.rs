@@ -6,6 +6,7 @@ pub mod quat;
 pub mod real;
 pub mod rotation;
 pub mod sparse;
+pub mod triangular;
 
 pub use dual::Dual;
 pub use quat::Quat;

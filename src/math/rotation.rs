@@ -37,8 +37,10 @@ pub fn exp_map(phi: &Vector3<f64>) -> UnitQuaternion<f64> {
 /// over millions of steps.
 #[inline]
 pub fn rotate_left(phi: &Vector3<f64>, q: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
-    let r = exp_map(phi) * q;
-    UnitQuaternion::new_normalize(r.into_inner())
+    let r = (exp_map(phi) * q).into_inner();
+    // one reciprocal square root and four products instead of nalgebra's four divisions
+    let inv = 1.0 / r.norm();
+    UnitQuaternion::new_unchecked(r * inv)
 }
 
 /// Unwrap an angle known modulo 2 pi against the previous unwrapped value
@@ -54,7 +56,7 @@ pub fn unwrap_angle(raw: f64, prev: f64) -> f64 {
 #[inline]
 pub fn round_nearest(x: f64) -> f64 {
     if x.abs() < 4.5e15 {
-        ((x.abs() + 0.5) as u64 as f64).copysign(x)
+        ((x.abs() + 0.5) as i64 as f64).copysign(x)
     } else {
         x
     }

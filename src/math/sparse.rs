@@ -3,7 +3,12 @@
 //! solves reuse preallocated scratch (numerics-notes section 1: "keep the sparsity pattern
 //! fixed per Model").
 
+use super::triangular::TriangularFactors;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::lu::simplicial::{
+    SimplicialLu, factorize_simplicial_numeric_lu, factorize_simplicial_numeric_lu_scratch,
+};
 use faer::sparse::linalg::lu::{
     LuRef, LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu,
 };
@@ -106,8 +111,14 @@ pub enum LuFailure {
 /// nonzeros only is the same matrix, exactly, at a fraction of the fill, so the repeated
 /// triangular solves of a reused factorisation cost a fraction too. The analysis is
 /// redone only when the set of nonzeros changes between factorisations.
+///
+/// [`SparseLu::for_repeated_solves`] factorises left-looking (simplicial) and keeps the
+/// factors in [`TriangularFactors`], whose solve is about a third cheaper than faer's general
+/// one; for solvers that solve many times per factorisation (time integration).
 pub struct SparseLu {
     pattern: SparsePattern,
+    /// Simplicial factors with the fused-permutation solve, instead of faer's general LU.
+    repeated_solves: Option<RepeatedSolves>,
     /// Position in the full pattern of each entry factorised, with its pattern.
     active: Option<ActivePattern>,
     kept_scratch: Vec<usize>,
@@ -118,6 +129,15 @@ pub struct SparseLu {
     factored: bool,
     analyses: usize,
     par: Par,
+}
+
+/// The simplicial path of [`SparseLu::for_repeated_solves`].
+#[derive(Default)]
+struct RepeatedSolves {
+    lu: SimplicialLu<usize, f64>,
+    row_perm: Vec<usize>,
+    row_perm_inv: Vec<usize>,
+    factors: TriangularFactors,
 }
 
 /// The nonzero sub-pattern a factorisation was analysed for.
@@ -143,6 +163,7 @@ impl SparseLu {
     pub fn new(pattern: SparsePattern) -> Self {
         Self {
             pattern,
+            repeated_solves: None,
             active: None,
             kept_scratch: Vec::new(),
             reduced_values: Vec::new(),
@@ -154,6 +175,14 @@ impl SparseLu {
             // Sequential: the systems here are small enough that threads cost more than
             // they save (rust-deps.md: 1.77 ms sequential vs 2.36 ms on 2 threads, n = 300).
             par: Par::Seq,
+        }
+    }
+
+    /// A solver for many solves per factorisation (see the type's documentation).
+    pub fn for_repeated_solves(pattern: SparsePattern) -> Self {
+        Self {
+            repeated_solves: Some(RepeatedSolves::default()),
+            ..Self::new(pattern)
         }
     }
 
@@ -202,6 +231,35 @@ impl SparseLu {
             .extend(active.kept.iter().map(|&k| values[k]));
         let a = SparseColMatRef::new(active.pattern.symbolic(), &self.reduced_values);
         let stack = MemStack::new(&mut self.factor_scratch);
+        if let Some(rs) = self.repeated_solves.as_mut() {
+            let n = self.pattern.n;
+            rs.row_perm.resize(n, 0);
+            rs.row_perm_inv.resize(n, 0);
+            let col_perm = active.symbolic.col_perm();
+            return match factorize_simplicial_numeric_lu(
+                &mut rs.row_perm,
+                &mut rs.row_perm_inv,
+                &mut rs.lu,
+                a,
+                col_perm,
+                stack,
+            ) {
+                Ok(()) => {
+                    rs.factors = TriangularFactors::from_faer(
+                        rs.lu.l_factor_unsorted(),
+                        rs.lu.u_factor_unsorted(),
+                        &rs.row_perm,
+                        col_perm.arrays().0,
+                    );
+                    self.factored = true;
+                    Ok(())
+                }
+                Err(faer::sparse::linalg::LuError::SymbolicSingular { index }) => {
+                    Err(LuFailure::Singular { index: Some(index) })
+                }
+                Err(_) => Err(LuFailure::OutOfMemory),
+            };
+        }
         match active.symbolic.factorize_numeric_lu(
             &mut self.numeric,
             a,
@@ -242,9 +300,21 @@ impl SparseLu {
             col_ptr,
             row_idx,
         };
-        let symbolic = factorize_symbolic_lu(pattern.symbolic(), LuSymbolicParams::default())
+        let params = if self.repeated_solves.is_some() {
+            LuSymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+                ..Default::default()
+            }
+        } else {
+            LuSymbolicParams::default()
+        };
+        let symbolic = factorize_symbolic_lu(pattern.symbolic(), params)
             .map_err(|_| LuFailure::OutOfMemory)?;
-        let factor_req = symbolic.factorize_numeric_lu_scratch::<f64>(self.par, Default::default());
+        let factor_req = if self.repeated_solves.is_some() {
+            factorize_simplicial_numeric_lu_scratch::<usize, f64>(p.n, p.n)
+        } else {
+            symbolic.factorize_numeric_lu_scratch::<f64>(self.par, Default::default())
+        };
         let solve_req = symbolic.solve_in_place_scratch::<f64>(1, self.par);
         self.factor_scratch = MemBuffer::new(factor_req);
         self.solve_scratch = MemBuffer::new(solve_req);
@@ -269,6 +339,12 @@ impl SparseLu {
         let Some(active) = self.active.as_ref().filter(|_| self.factored) else {
             return Err(LuFailure::Singular { index: None });
         };
+        if let Some(rs) = self.repeated_solves.as_mut() {
+            return match rs.factors.solve_in_place(rhs) {
+                Some(i) => Err(LuFailure::Singular { index: Some(i) }),
+                None => Ok(()),
+            };
+        }
         let lu = LuRef::new_unchecked(&active.symbolic, &self.numeric);
         let n = rhs.len();
         let mat = MatMut::from_column_major_slice_mut(rhs, n, 1);
@@ -334,6 +410,71 @@ mod tests {
         assert_eq!(lu.factored_nnz(), Some(nonzeros + 1));
     }
 
+    /// The simplicial factors with the fused-permutation solve give faer's general solution
+    /// on a sparse, unsymmetric, pivoting-prone system (a KKT block with zero diagonal),
+    /// to round-off.
+    #[test]
+    fn repeated_solves_path_agrees_with_the_general_lu() {
+        let n = 60;
+        let mut entries = Vec::new();
+        let mut dense = vec![vec![0.0; n]; n];
+        // pseudo-random but fixed: a banded matrix with a few far couplings
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64) / ((1u64 << 53) as f64) - 0.5
+        };
+        for r in 0..n {
+            for c in 0..n {
+                let near = r.abs_diff(c) <= 2;
+                let far = (r * 7 + c * 3) % 17 == 0;
+                if near || far {
+                    entries.push((r, c));
+                    // rows 50.. are constraint rows: zero diagonal, force pivoting
+                    dense[r][c] = if r == c && r >= 50 { 0.0 } else { rnd() };
+                }
+            }
+            if r < 50 {
+                dense[r][r] += 3.0;
+            }
+        }
+        let p = SparsePattern::from_entries(n, &entries);
+        let mut v = vec![0.0; p.nnz()];
+        for c in 0..n {
+            for k in p.col_ptr()[c]..p.col_ptr()[c + 1] {
+                v[k] = dense[p.row_indices()[k]][c];
+            }
+        }
+        let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut general = SparseLu::new(p.clone());
+        let mut repeated = SparseLu::for_repeated_solves(p.clone());
+        general.factor(&v).unwrap();
+        repeated.factor(&v).unwrap();
+        let (mut x1, mut x2) = (b.clone(), b.clone());
+        general.solve_in_place(&mut x1).unwrap();
+        for _ in 0..3 {
+            // the factors are reused: each solve starts from b again
+            x2.copy_from_slice(&b);
+            repeated.solve_in_place(&mut x2).unwrap();
+        }
+        let scale = x1.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let diff = x1
+            .iter()
+            .zip(&x2)
+            .fold(0.0f64, |m, (a, c)| m.max((a - c).abs()));
+        assert!(diff < 1e-12 * scale, "difference {diff:e} of {scale:e}");
+        for r in 0..n {
+            let ax: f64 = (0..n).map(|c| dense[r][c] * x2[c]).sum();
+            assert!(
+                (ax - b[r]).abs() < 1e-12,
+                "row {r}: residual {:e}",
+                ax - b[r]
+            );
+        }
+    }
+
     /// A matrix singular in its nonzero structure is reported, not solved.
     #[test]
     fn structurally_singular_values_are_reported() {
@@ -344,9 +485,13 @@ mod tests {
             [0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 1.0],
         ];
-        let mut lu = SparseLu::new(p.clone());
-        let r = lu.factor(&values_of(&p, &a));
-        let solved = r.is_ok() && lu.solve_in_place(&mut [1.0; 4]).is_ok();
-        assert!(!solved, "a zero row must not solve");
+        for mut lu in [
+            SparseLu::new(p.clone()),
+            SparseLu::for_repeated_solves(p.clone()),
+        ] {
+            let r = lu.factor(&values_of(&p, &a));
+            let solved = r.is_ok() && lu.solve_in_place(&mut [1.0; 4]).is_ok();
+            assert!(!solved, "a zero row must not solve");
+        }
     }
 }

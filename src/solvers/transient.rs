@@ -127,6 +127,8 @@ pub struct GeneralizedAlpha<'m> {
     phi: Vec<f64>,
     rhs: Vec<f64>,
     dq: Vec<f64>,
+    /// `1 / (abs_tol + rel_tol |h dq_i|)` per DOF for the step being solved.
+    inv_weight: Vec<f64>,
     prev: State,
     factor_h: f64,
     h: f64,
@@ -172,7 +174,7 @@ impl<'m> GeneralizedAlpha<'m> {
             }
         }
         let (alpha_m, alpha_f, gamma, beta) = alpha_parameters(opts.rho_inf);
-        let lu = SparseLu::new(model.pattern().clone());
+        let lu = SparseLu::for_repeated_solves(model.pattern().clone());
         let n = model.n_unknowns();
         let diag = (0..n)
             .map(|i| model.pattern().index(i, i).unwrap_or(0))
@@ -192,6 +194,7 @@ impl<'m> GeneralizedAlpha<'m> {
             phi: vec![0.0; model.n_multipliers()],
             rhs: vec![0.0; n],
             dq: vec![0.0; model.n_dof()],
+            inv_weight: vec![0.0; model.n_dof()],
             prev: State::initial(model),
             factor_h: f64::NAN,
             h: opts.step,
@@ -436,6 +439,13 @@ impl<'m> GeneralizedAlpha<'m> {
         }
         retract_scaled(model, &self.prev, &self.dq, h, state);
         state.t = self.prev.t + h;
+        // Correction weights of this step: the relative part scales with the predicted
+        // motion (within a fraction of the tolerance of the converged one), so one set of
+        // weights serves every iteration.
+        for i in 0..n_dof {
+            self.inv_weight[i] =
+                1.0 / (self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs());
+        }
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let s = 1.0 / beta_p;
@@ -496,8 +506,7 @@ impl<'m> GeneralizedAlpha<'m> {
             let inv_h = 1.0 / h;
             for i in 0..n_dof {
                 let d = self.rhs[i];
-                let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
-                let r = d.abs() / w;
+                let r = d.abs() * self.inv_weight[i];
                 if r > norm {
                     norm = r;
                 }
