@@ -429,23 +429,29 @@ impl<'m> GeneralizedAlpha<'m> {
         let n_mult = model.n_multipliers();
         let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
         self.prev.clone_from(state);
-        // predictor: vdot_{n+1} = vdot_n
-        for i in 0..n_dof {
-            let p = &self.prev;
-            let a_new = (p.vdot[i] - am * p.a[i]) / (1.0 - am);
-            self.dq[i] = p.v[i] + h * (0.5 - b) * p.a[i] + h * b * a_new;
-            state.v[i] = p.v[i] + h * (1.0 - g) * p.a[i] + h * g * a_new;
-            state.a[i] = a_new;
+        // predictor: vdot_{n+1} = vdot_n. Correction weights of this step: the relative
+        // part scales with the predicted motion (within a fraction of the tolerance of the
+        // converged one), so one set of weights serves every iteration.
+        let inv_1am = 1.0 / (1.0 - am);
+        let (abs_tol, rel_tol) = (self.opts.abs_tol, self.opts.rel_tol);
+        let p = &self.prev;
+        for (i, (((dq, v), a), iw)) in self
+            .dq
+            .iter_mut()
+            .zip(state.v.iter_mut())
+            .zip(state.a.iter_mut())
+            .zip(self.inv_weight.iter_mut())
+            .enumerate()
+        {
+            let (pv, pa) = (p.v[i], p.a[i]);
+            let a_new = (p.vdot[i] - am * pa) * inv_1am;
+            *dq = pv + h * (0.5 - b) * pa + h * b * a_new;
+            *v = pv + h * (1.0 - g) * pa + h * g * a_new;
+            *a = a_new;
+            *iw = 1.0 / (abs_tol + rel_tol * (h * *dq).abs());
         }
         retract_scaled(model, &self.prev, &self.dq, h, state);
         state.t = self.prev.t + h;
-        // Correction weights of this step: the relative part scales with the predicted
-        // motion (within a fraction of the tolerance of the converged one), so one set of
-        // weights serves every iteration.
-        for i in 0..n_dof {
-            self.inv_weight[i] =
-                1.0 / (self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs());
-        }
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let s = 1.0 / beta_p;
@@ -485,11 +491,12 @@ impl<'m> GeneralizedAlpha<'m> {
                 }
             }
             assembled = false;
-            for i in 0..n_dof {
-                self.rhs[i] = s * self.forces[i];
+            let (rhs_f, rhs_c) = self.rhs.split_at_mut(n_dof);
+            for (r, f) in rhs_f.iter_mut().zip(&self.forces) {
+                *r = s * f;
             }
-            for m in 0..n_mult {
-                self.rhs[n_dof + m] = -self.phi[m];
+            for (r, c) in rhs_c.iter_mut().zip(&self.phi) {
+                *r = -c;
             }
             // Convergence is judged on the Newton correction only (below), never on the
             // residual alone: with a reused factorisation, and with the strongly coupled
@@ -504,16 +511,22 @@ impl<'m> GeneralizedAlpha<'m> {
             // (the solve rejects non-finite corrections, so plain comparisons suffice)
             let mut norm: f64 = 0.0;
             let inv_h = 1.0 / h;
-            for i in 0..n_dof {
-                let d = self.rhs[i];
-                let r = d.abs() * self.inv_weight[i];
+            for (((((&d, iw), dq), v), vdot), a) in self.rhs[..n_dof]
+                .iter()
+                .zip(&self.inv_weight)
+                .zip(self.dq.iter_mut())
+                .zip(state.v.iter_mut())
+                .zip(state.vdot.iter_mut())
+                .zip(state.a.iter_mut())
+            {
+                let r = d.abs() * iw;
                 if r > norm {
                     norm = r;
                 }
-                self.dq[i] += d * inv_h;
-                state.v[i] += gamma_p * d;
-                state.vdot[i] += beta_p * d;
-                state.a[i] += a_fac * d;
+                *dq += d * inv_h;
+                *v += gamma_p * d;
+                *vdot += beta_p * d;
+                *a += a_fac * d;
             }
             // multipliers: relative to the largest reaction of the system (round-off in a
             // small multiplier scales with the large ones it is solved together with)
