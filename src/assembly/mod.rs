@@ -57,16 +57,29 @@ pub fn assemble(
         .as_ref()
         .map(|j| j.coeffs)
         .unwrap_or(Coefficients::STATIC);
+    // The local force and residual buffers are zero on entry (Workspace::new) and are
+    // zeroed again as they are scattered, instead of a fill before every element.
     for (i, e) in model.elements().iter().enumerate() {
         let l = &model.layouts[i];
         let nl = l.n_local();
-        evaluate_into(model, state, ws, i, e.as_ref(), coeffs, jacobian.is_some());
+        evaluate_into(
+            model,
+            state,
+            ws,
+            i,
+            e.as_ref(),
+            coeffs,
+            jacobian.is_some(),
+            false,
+        );
         let (dof_rows, mult_rows) = l.global.split_at(l.n_dof);
-        for (&g, &f) in dof_rows.iter().zip(&ws.force[..l.n_dof]) {
-            forces[g] += f;
+        for (&g, f) in dof_rows.iter().zip(&mut ws.force[..l.n_dof]) {
+            forces[g] += *f;
+            *f = 0.0;
         }
-        for (&g, &p) in mult_rows.iter().zip(&ws.phi[..l.n_mult]) {
-            phi[g - n_dof] += p;
+        for (&g, p) in mult_rows.iter().zip(&mut ws.phi[..l.n_mult]) {
+            phi[g - n_dof] += *p;
+            *p = 0.0;
         }
         if let Some(j) = jacobian.as_mut() {
             for (&pos, &v) in l.jacobian_map.iter().zip(&ws.jac[..nl * nl]) {
@@ -90,16 +103,22 @@ pub fn assemble(
             let nl = l.n_local();
             let e = model.elements()[i].as_ref();
             let want_jac = jacobian.is_some();
-            evaluate_into(model, state, ws, i, e, coeffs, want_jac);
+            evaluate_into(model, state, ws, i, e, coeffs, want_jac, true);
             let bad = |v: &f64| !v.is_finite();
-            ws.force[..l.n_dof].iter().any(bad)
+            let found = ws.force[..l.n_dof].iter().any(bad)
                 || ws.phi[..l.n_mult].iter().any(bad)
-                || (want_jac && ws.jac[..nl * nl].iter().any(bad))
+                || (want_jac && ws.jac[..nl * nl].iter().any(bad));
+            // leave the buffers zero for the next assembly
+            ws.force.fill(0.0);
+            ws.phi.fill(0.0);
+            found
         })
         .or(Some(0))
 }
 
-/// Evaluate element `i` into the workspace's (zeroed) local force, residual and Jacobian.
+/// Evaluate element `i` into the workspace's local force, residual and Jacobian (the
+/// Jacobian is zeroed here; force and residual too if `zero`, else they must be zero).
+#[allow(clippy::too_many_arguments)]
 fn evaluate_into(
     model: &Model,
     state: &State,
@@ -108,6 +127,7 @@ fn evaluate_into(
     e: &dyn crate::elements::Element,
     coeffs: Coefficients,
     want_jac: bool,
+    zero: bool,
 ) {
     let l = &model.layouts[i];
     let nl = l.n_local();
@@ -115,8 +135,10 @@ fn evaluate_into(
     if want_jac {
         ws.jac[..nl * nl].fill(0.0);
     }
-    ws.force[..l.n_dof].fill(0.0);
-    ws.phi[..l.n_mult].fill(0.0);
+    if zero {
+        ws.force[..l.n_dof].fill(0.0);
+        ws.phi[..l.n_mult].fill(0.0);
+    }
     let mut out = ElementOutput {
         force: &mut ws.force[..l.n_dof],
         phi: &mut ws.phi[..l.n_mult],
