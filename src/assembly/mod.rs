@@ -113,6 +113,8 @@ pub fn assemble(
             ws.phi.fill(0.0);
             found
         })
+        // every term finite but the sum overflowed: no single element is to blame, so
+        // the first is named (forces near 1e308 N do not arise from valid parameters)
         .or(Some(0))
 }
 
