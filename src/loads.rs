@@ -1,5 +1,5 @@
 //! Loads: forces and torques applied at markers. Gravity is a model setting applied by the
-//! body elements; everything here is an [`Element`](crate::elements::Element) like the rest.
+//! body elements; everything here is an [`Element`] like the rest.
 
 use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::elements::{Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output};

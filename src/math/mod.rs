@@ -6,7 +6,7 @@ pub mod quat;
 pub mod real;
 pub mod rotation;
 pub mod sparse;
-pub mod triangular;
+pub(crate) mod triangular;
 
 pub use dual::Dual;
 pub use quat::Quat;

@@ -70,11 +70,6 @@ impl TriangularFactors {
         f
     }
 
-    /// Entries of `L` and `U` (without the unit diagonal of `L`).
-    pub fn nnz(&self) -> usize {
-        self.l_val.len() + self.u_val.len() + self.n
-    }
-
     /// Solve `A x = b` in place; returns the first non-finite unknown, if any (a zero pivot
     /// gives an infinite inverse diagonal).
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Option<usize> {

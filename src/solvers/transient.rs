@@ -430,8 +430,8 @@ impl<'m> GeneralizedAlpha<'m> {
         let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
         self.prev.clone_from(state);
         // predictor: vdot_{n+1} = vdot_n. Correction weights of this step: the relative
-        // part scales with the predicted motion (within a fraction of the tolerance of the
-        // converged one), so one set of weights serves every iteration.
+        // part scales with the predicted motion h dq, which the Newton corrections change
+        // by a small fraction only, so one set of weights serves every iteration.
         let inv_1am = 1.0 / (1.0 - am);
         let (abs_tol, rel_tol) = (self.opts.abs_tol, self.opts.rel_tol);
         let p = &self.prev;
