@@ -211,9 +211,7 @@ pub fn relative_twist<T: Real>(
 ) -> T {
     let q_rel = a.orientation.conj().mul(&b.orientation);
     let raw = q_rel.twist_angle(&axis.map(T::cst));
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let turns = crate::math::rotation::round_nearest((prev - raw.re()) * (1.0 / two_pi));
-    raw + T::cst(two_pi * turns)
+    raw + T::cst(crate::math::rotation::unwrap_offset(raw.re(), prev))
 }
 
 /// [`relative_twist`] of two markers of a model at a state, in f64.

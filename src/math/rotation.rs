@@ -47,7 +47,13 @@ pub fn rotate_left(phi: &Vector3<f64>, q: &UnitQuaternion<f64>) -> UnitQuaternio
 /// (numerics-notes section 2): `phi + 2 pi round((prev - phi) / 2 pi)`.
 #[inline]
 pub fn unwrap_angle(raw: f64, prev: f64) -> f64 {
-    raw + 2.0 * PI * round_nearest((prev - raw) / (2.0 * PI))
+    raw + unwrap_offset(raw, prev)
+}
+
+/// The whole turns `2 pi n` that [`unwrap_angle`] adds to `raw`.
+#[inline]
+pub fn unwrap_offset(raw: f64, prev: f64) -> f64 {
+    2.0 * PI * round_nearest((prev - raw) * (0.5 / PI))
 }
 
 /// `x.round()` (half away from zero) without a libm call: the x86-64 baseline has no

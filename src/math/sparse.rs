@@ -382,11 +382,12 @@ mod tests {
         SparsePattern::from_entries(n, &entries)
     }
 
-    fn values_of(p: &SparsePattern, dense: &[[f64; 4]; 4]) -> Vec<f64> {
+    /// The values of `p` taken from the dense matrix `a(row, col)`.
+    fn values_of(p: &SparsePattern, a: impl Fn(usize, usize) -> f64) -> Vec<f64> {
         let mut v = vec![0.0; p.nnz()];
         for c in 0..p.n() {
             for k in p.col_ptr()[c]..p.col_ptr()[c + 1] {
-                v[k] = dense[p.row_indices()[k]][c];
+                v[k] = a(p.row_indices()[k], c);
             }
         }
         v
@@ -410,7 +411,7 @@ mod tests {
         let b = [1.0, -2.0, 3.0, 0.5];
         let mut lu = SparseLu::new(p.clone());
         for (a, analyses) in [(a1, 1), (a1, 1), (a2, 2), (a2, 2)] {
-            lu.factor(&values_of(&p, &a)).unwrap();
+            lu.factor(&values_of(&p, |r, c| a[r][c])).unwrap();
             let mut x = b.to_vec();
             lu.solve_in_place(&mut x).unwrap();
             for r in 0..4 {
@@ -455,12 +456,7 @@ mod tests {
             }
         }
         let p = SparsePattern::from_entries(n, &entries);
-        let mut v = vec![0.0; p.nnz()];
-        for c in 0..n {
-            for k in p.col_ptr()[c]..p.col_ptr()[c + 1] {
-                v[k] = dense[p.row_indices()[k]][c];
-            }
-        }
+        let v = values_of(&p, |r, c| dense[r][c]);
         let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
         let mut general = SparseLu::new(p.clone());
         let mut repeated = SparseLu::for_repeated_solves(p.clone());
@@ -503,7 +499,7 @@ mod tests {
             SparseLu::new(p.clone()),
             SparseLu::for_repeated_solves(p.clone()),
         ] {
-            let r = lu.factor(&values_of(&p, &a));
+            let r = lu.factor(&values_of(&p, |r, c| a[r][c]));
             let solved = r.is_ok() && lu.solve_in_place(&mut [1.0; 4]).is_ok();
             assert!(!solved, "a zero row must not solve");
         }

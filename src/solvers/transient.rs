@@ -571,17 +571,6 @@ impl<'m> GeneralizedAlpha<'m> {
                 last_norm = f64::INFINITY;
             }
         }
-        // the residual the last correction was solved from, as a diagonal estimate of the
-        // correction in tolerance units (for the report only)
-        let mut residual_norm: f64 = 0.0;
-        for i in 0..n_dof {
-            let w = self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs();
-            residual_norm =
-                residual_norm.max((s * self.forces[i] / self.values[self.diag[i]]).abs() / w);
-        }
-        for m in 0..n_mult {
-            residual_norm = residual_norm.max(self.phi[m].abs() / self.opts.abs_tol);
-        }
         let weights = |i: usize| {
             if i < n_dof {
                 (self.opts.abs_tol + self.opts.rel_tol * (h * self.dq[i]).abs())
@@ -594,6 +583,9 @@ impl<'m> GeneralizedAlpha<'m> {
         let mut all = self.forces.clone();
         all.extend_from_slice(&self.phi);
         let top = super::diagnose::largest(&all, weights, 3);
+        // the residual the last correction was solved from, as a diagonal estimate of the
+        // correction in tolerance units (for the report only)
+        let residual_norm = top.first().map_or(0.0, |&(_, v)| v);
         let worst = top
             .iter()
             .map(|&(i, v)| Contributor {
