@@ -13,13 +13,22 @@
 //!   `reference_models::spinning_line`, as in `tests/flexible_body.rs`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::fe::{
-    self, BeamModel, DofMask, EigenOptions, Material, ModeSelection, NodeRef, ReductionOptions,
-    Segment, ShaftLineSpec, ShearModel, reference,
-};
+use driveline::fe;
+use driveline::fe::BeamModel;
+use driveline::fe::DofMask;
+use driveline::fe::EigenOptions;
+use driveline::fe::Material;
+use driveline::fe::ModeSelection;
+use driveline::fe::NodeRef;
+use driveline::fe::ReductionOptions;
+use driveline::fe::Segment;
+use driveline::fe::ShaftLineSpec;
+use driveline::fe::ShearModel;
 use driveline::prelude::*;
-use driveline::reference_models::spinning_line::spinning_shaft_line;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::reference::shaft_line;
+use driveline::reference::spinning_line::spinning_shaft_line;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use std::hint::black_box;
 
 fn shaft_20m() -> BeamModel {
@@ -41,13 +50,13 @@ fn shaft_20m() -> BeamModel {
 }
 
 fn flex_benches(c: &mut Criterion) {
-    let line = reference::shaft_line().assemble().expect("reference line");
-    let ifs = reference::interface_nodes();
-    let paper = reference::paper_options();
+    let line = shaft_line::shaft_line().assemble().expect("reference line");
+    let ifs = shaft_line::interface_nodes();
+    let paper = shaft_line::paper_options();
     c.bench_function("reduce_shaftline", |b| {
         b.iter(|| fe::reduce(black_box(&line), &ifs, &paper).expect("reduce"))
     });
-    let default = reference::default_options();
+    let default = shaft_line::default_options();
     c.bench_function("reduce_shaftline_cutoff", |b| {
         b.iter(|| fe::reduce(black_box(&line), &ifs, &default).expect("reduce"))
     });
@@ -80,7 +89,7 @@ fn flex_benches(c: &mut Criterion) {
 
 fn shaftline_3s(c: &mut Criterion) {
     let (model, _) =
-        spinning_shaft_line(&reference::paper_options(), 14.6608).expect("spinning line");
+        spinning_shaft_line(&shaft_line::paper_options(), 14.6608).expect("spinning line");
     let opts = TransientOptions {
         step: 1e-4,
         rho_inf: 0.9,

@@ -14,9 +14,11 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::io::scenario::Scenario;
 use driveline::model::Model;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use std::hint::black_box;
 
 fn reference(name: &str) -> (Scenario, Model) {

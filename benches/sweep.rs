@@ -3,7 +3,8 @@
 //! a time-domain run in every point (rayon, 2 cores on the reference machine).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::analyses::sweep::{self, SweepSpec};
+use driveline::analyses::sweep;
+use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
 use std::hint::black_box;
 

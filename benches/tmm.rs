@@ -4,12 +4,16 @@
 //! only the DOFs of the motion free).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::analyses::tmm::{self, FreeVibrationOptions, free_vibration};
-use driveline::fe::{self, DofMask, EigenOptions};
+use driveline::analyses::tmm;
+use driveline::analyses::tmm::FreeVibrationOptions;
+use driveline::analyses::tmm::free_vibration;
+use driveline::fe;
+use driveline::fe::DofMask;
+use driveline::fe::EigenOptions;
 use std::hint::black_box;
 
 fn fe_first_ten(keep: &[usize]) -> Vec<f64> {
-    let mut model = fe::reference::supported_line();
+    let mut model = driveline::reference::shaft_line::supported_line();
     let mask = DofMask(std::array::from_fn(|i| !keep.contains(&i)));
     for n in 0..model.nodes.len() {
         model.fix(n, mask).expect("node exists");
@@ -29,8 +33,8 @@ fn tmm_first_ten(chain: &tmm::Chain, f_max: f64, check: bool) -> Vec<f64> {
 }
 
 fn bench(c: &mut Criterion) {
-    let tors = tmm::reference::torsional_chain().expect("chain");
-    let bend = tmm::reference::bending_chain().expect("chain");
+    let tors = driveline::reference::tmm_line::torsional_chain().expect("chain");
+    let bend = driveline::reference::tmm_line::bending_chain().expect("chain");
     let mut g = c.benchmark_group("tmm");
     g.sample_size(20);
     g.bench_function("torsion_tmm_checked", |b| {

@@ -2,9 +2,10 @@
 //! h = 1e-4 (20 000 fixed steps), rho_inf = 0.9 (issue "core engine", benchmark section).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::reference_models::TorsionalChain;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::TorsionalChain;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use std::hint::black_box;
 
 fn run(n: usize) -> f64 {

@@ -1,6 +1,7 @@
-use driveline::reference_models::TorsionalChain;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::TorsionalChain;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 fn main() {
     let n: usize = std::env::args()
         .nth(1)

@@ -1,6 +1,7 @@
-use driveline::reference_models::ReferenceGearbox;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::ReferenceGearbox;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 fn main() {
     let t_end: f64 = std::env::args()
         .nth(1)

@@ -1,8 +1,8 @@
 //! Regenerate `scenarios/hard_mounted.urdf` and `scenarios/resilient.urdf` from
-//! `driveline::reference_models::ReferenceGearbox` (the test `reference_scenarios` checks
+//! `driveline::reference::ReferenceGearbox` (the test `reference_scenarios` checks
 //! that the files and the code agree): `cargo run --release --example write_reference_scenarios`.
 
-use driveline::reference_models::ReferenceGearbox;
+use driveline::reference::ReferenceGearbox;
 
 fn main() -> std::io::Result<()> {
     for g in [ReferenceGearbox::hard(), ReferenceGearbox::resilient()] {

@@ -13,7 +13,7 @@ pub enum Error {
     Solve(#[from] SolveError),
     /// A model description (scenario data) is invalid.
     #[error(transparent)]
-    Spec(#[from] crate::model::spec::SpecError),
+    Spec(#[from] crate::spec::SpecError),
 }
 
 /// A model that cannot be compiled.

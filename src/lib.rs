@@ -18,15 +18,12 @@ pub mod elements;
 pub mod error;
 pub mod fe;
 pub mod io;
-pub mod loads;
 pub mod math;
 pub mod model;
-pub mod nodes;
 pub mod prelude;
-pub mod reference_models;
-pub mod sensors;
+pub mod reference;
 pub mod solvers;
-pub mod state;
+pub mod spec;
 
 pub use error::Error;
 

@@ -1,4 +1,7 @@
-//! The `driveline` command line; commands live in `driveline::io::cli`.
+//! The `driveline` command line: argument parsing and printing only (one file per command
+//! in `cli/`); everything it computes comes from the library.
+
+mod cli;
 
 fn main() -> std::process::ExitCode {
     // A closed stdout (`driveline compare | head`) ends the program quietly, as it does for
@@ -9,5 +12,5 @@ fn main() -> std::process::ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    driveline::io::cli::main()
+    cli::main()
 }

@@ -3,14 +3,19 @@
 //! central finite differences of the FE reactions, cold and hot states, and offset
 //! optimisation towards equal sharing with positive reactions.
 
-use driveline::analyses::alignment::{
-    Condition, OptimiseOptions, ReactionTargets, optimise_offsets, reference_line,
-};
-use driveline::fe::{self, DofMask};
+use driveline::analyses::alignment::Condition;
+use driveline::analyses::alignment::OptimiseOptions;
+use driveline::analyses::alignment::ReactionTargets;
+use driveline::analyses::alignment::optimise_offsets;
+use driveline::analyses::alignment::reference_line;
+use driveline::fe;
+use driveline::fe::DofMask;
 
 /// FE reactions (uz at TB, B1..B10) with prescribed vertical offsets (m).
 fn fe_reactions(offsets: &[f64]) -> Vec<f64> {
-    let sys = fe::reference::supported_line().assemble().unwrap();
+    let sys = driveline::reference::shaft_line::supported_line()
+        .assemble()
+        .unwrap();
     let names: Vec<String> = std::iter::once("TB".to_string())
         .chain((1..=10).map(|i| format!("B{i}")))
         .collect();

@@ -126,13 +126,14 @@ fn run_reports_final_state_as_json_and_writes_csv_atomically() {
         .unwrap();
     // the same run through the library
     use driveline::io::scenario::Scenario;
-    use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+    use driveline::solvers::transient::GeneralizedAlpha;
+    use driveline::solvers::transient::TransientOptions;
     let model = Scenario::builtin("torsional_chain")
         .unwrap()
         .unwrap()
         .compile()
         .unwrap();
-    let mut st = driveline::state::State::initial(&model);
+    let mut st = driveline::model::State::initial(&model);
     let mut ga = GeneralizedAlpha::new(&model, TransientOptions::default()).unwrap();
     ga.initialize(&mut st).unwrap();
     ga.run(&mut st, 0.2, &mut ()).unwrap();
@@ -364,7 +365,7 @@ fn compare_runs_end_to_end_with_every_documented_key() {
         // the propeller-law equilibrium fixes the speed (reference_gearbox tests it to 1e-8;
         // here 1e-6 allows for the quills' rotating damping, see that test)
         let w = ss["speeds_rad_s"]["2RG"].as_f64().unwrap();
-        let w_eq = driveline::reference_models::gearbox::propeller_equilibrium_speed();
+        let w_eq = driveline::reference::gearbox::propeller_equilibrium_speed();
         assert!(((w - w_eq) / w_eq).abs() < 1e-6, "{w} vs {w_eq}");
     }
     assert!(v["timing"]["wall_s"].is_f64() && v["timing"]["steps"].as_u64().unwrap() > 0);

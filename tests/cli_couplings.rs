@@ -1,13 +1,17 @@
 //! The `tmm`, `align` and `sweep` commands of the `driveline` binary: their JSON against
-//! the library computed independently (the reference chains of `tmm::reference`, the
-//! exact UUV continuum of `analyses::uuv`, the reference alignment line, the modal FE
+//! the library computed independently (the reference chains of `reference::tmm_line`, the
+//! exact UUV continuum of `reference::uuv`, the reference alignment line, the modal FE
 //! forced response of `analyses::torsional`), shard merge equal to the whole sweep bit for
 //! bit, and bad input exiting 1 with one clear message.
 
-use driveline::analyses::alignment::{self, Condition};
-use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration, reference};
-use driveline::analyses::torsional::{self, ModalModel};
-use driveline::analyses::uuv;
+use driveline::analyses::alignment;
+use driveline::analyses::alignment::Condition;
+use driveline::analyses::tmm::FreeVibrationOptions;
+use driveline::analyses::tmm::free_vibration;
+use driveline::analyses::torsional;
+use driveline::analyses::torsional::ModalModel;
+use driveline::reference::tmm_line;
+use driveline::reference::uuv;
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -99,8 +103,8 @@ fn tmm_uuv_shaft_matches_the_exact_continuum() {
 #[test]
 fn tmm_reference_shaft_line_matches_the_reference_chains() {
     for (motion, chain) in [
-        ("torsional", reference::torsional_chain().unwrap()),
-        ("bending", reference::bending_chain().unwrap()),
+        ("torsional", tmm_line::torsional_chain().unwrap()),
+        ("bending", tmm_line::bending_chain().unwrap()),
     ] {
         let v = json(&[
             "tmm",
@@ -190,7 +194,10 @@ fn align_reference_line_matches_the_library() {
 /// the same reactions; and equilibrium: the reactions carry the whole weight.
 #[test]
 fn align_uuv_quill_line_matches_the_reference_line() {
-    use driveline::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
+    use driveline::analyses::alignment::Bearing;
+    use driveline::analyses::alignment::Coupling;
+    use driveline::analyses::alignment::CouplingKind;
+    use driveline::analyses::alignment::ShaftLine;
     use driveline::fe::Material;
     let v = json(&["align", "uuv_shaft", "--json"]);
     let gap = uuv::STERN_HUB_X - uuv::DRIVE_HUB_X;

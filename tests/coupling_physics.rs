@@ -5,21 +5,36 @@
 //! damped torsional mode and absent bending transfer, equivalent linearisation, and the
 //! flange equivalent.
 
-use driveline::analyses::signals::{ImpulseOptions, impulse_natural_frequencies};
-use driveline::analyses::tmm::{
-    self, Boundary, C64, Chain, FreeVibrationOptions, Motion, Point, ResponseOptions, Spring,
-};
-use driveline::elements::coupling::diaphragm::{DiaphragmCoupling, DiaphragmPlate};
+use driveline::analyses::signals::ImpulseOptions;
+use driveline::analyses::signals::impulse_natural_frequencies;
+use driveline::analyses::tmm;
+use driveline::analyses::tmm::Boundary;
+use driveline::analyses::tmm::C64;
+use driveline::analyses::tmm::Chain;
+use driveline::analyses::tmm::FreeVibrationOptions;
+use driveline::analyses::tmm::Motion;
+use driveline::analyses::tmm::Point;
+use driveline::analyses::tmm::ResponseOptions;
+use driveline::analyses::tmm::Spring;
+use driveline::elements::coupling::FlangeEquivalent;
+use driveline::elements::coupling::MancusoParams;
+use driveline::elements::coupling::diaphragm::DiaphragmCoupling;
+use driveline::elements::coupling::diaphragm::DiaphragmPlate;
 use driveline::elements::coupling::disc::DiscCoupling;
 use driveline::elements::coupling::flexible::FlexibleCoupling;
-use driveline::elements::coupling::fluid::{FluidCoupling, SpeedSource};
+use driveline::elements::coupling::fluid::FluidCoupling;
+use driveline::elements::coupling::fluid::SpeedSource;
 use driveline::elements::coupling::gear::GearCoupling;
-use driveline::elements::coupling::linearization::{IterateOptions, equivalent_stiffness, iterate};
-use driveline::elements::coupling::{FlangeEquivalent, MancusoParams, mancuso_moments};
-use driveline::model::table::Table;
+use driveline::elements::coupling::linearization::IterateOptions;
+use driveline::elements::coupling::linearization::equivalent_stiffness;
+use driveline::elements::coupling::linearization::iterate;
+use driveline::elements::coupling::mancuso_moments;
+use driveline::math::table::Table;
 use driveline::prelude::*;
-use driveline::solvers::statics::{StaticOptions, solve_static};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::solvers::statics::StaticOptions;
+use driveline::solvers::statics::solve_static;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use nalgebra::{UnitQuaternion, Vector3};
 use std::f64::consts::PI;
 

@@ -2,13 +2,16 @@
 //! stiffness x speed sweep give bitwise identical results (compared with `f64::to_bits`)
 //! run to run and in rayon pools of 1 and 2 threads.
 
-use driveline::analyses::sweep::{self, SweepSpec};
+use driveline::analyses::sweep;
+use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
 use driveline::model::Model;
-use driveline::reference_models::ReferenceGearbox;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::ReferenceGearbox;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 /// Every number of a state, as bits.
 fn bits(s: &State) -> Vec<u64> {

@@ -3,8 +3,10 @@
 //! decays, and a load step makes it shrink again.
 
 use driveline::prelude::*;
-use driveline::reference_models::oscillator::BushingOscillator;
-use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
+use driveline::reference::oscillator::BushingOscillator;
+use driveline::solvers::transient::AdaptiveStep;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use nalgebra::Vector3;
 
 const M: f64 = 100.0;

@@ -2,8 +2,9 @@
 //! accuracy of the generalized-alpha integrator.
 
 use driveline::prelude::*;
-use driveline::reference_models::oscillator::BushingOscillator;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::reference::oscillator::BushingOscillator;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 const M: f64 = 100.0;
 const K: f64 = 1e6;

@@ -4,8 +4,10 @@
 
 use driveline::math::rotation::orthonormality_error;
 use driveline::prelude::*;
-use driveline::sensors::{Recorder, SensorSpec};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::solvers::sensors::Recorder;
+use driveline::solvers::sensors::SensorSpec;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use std::cell::Cell;
 
 const W: f64 = 3600.0 * std::f64::consts::PI / 30.0;
@@ -59,7 +61,7 @@ fn spinning_shaft_on_bearings_carries_its_weight() {
     let mut obs = |model: &Model, st: &State| {
         let r = st.rigid[0].orientation.to_rotation_matrix().into_inner();
         worst.set(worst.get().max(orthonormality_error(&r)));
-        driveline::solvers::Observer::observe(&mut rec, model, st)
+        driveline::model::Observer::observe(&mut rec, model, st)
     };
     let stats = ga.run(&mut s, 10.0, &mut obs).unwrap();
     assert_eq!(stats.steps, 100_000);

@@ -2,10 +2,15 @@
 //! normalisation, rigid modes of a free model, Sturm counts, and exactly repeated
 //! eigenvalues of higher multiplicity than the block size.
 
-use driveline::fe::{
-    self, DofMask, EigenMethod, EigenOptions, Material, Segment, ShaftLineSpec, ShearModel,
-    reference,
-};
+use driveline::fe;
+use driveline::fe::DofMask;
+use driveline::fe::EigenMethod;
+use driveline::fe::EigenOptions;
+use driveline::fe::Material;
+use driveline::fe::Segment;
+use driveline::fe::ShaftLineSpec;
+use driveline::fe::ShearModel;
+use driveline::reference::shaft_line;
 
 fn shaft_20m() -> fe::FeSystem {
     let mut m = ShaftLineSpec {
@@ -82,7 +87,7 @@ fn sparse_matches_dense_and_is_mass_normalised() {
 
 #[test]
 fn free_model_has_six_rigid_modes() {
-    let sys = reference::shaft_line().assemble().unwrap();
+    let sys = shaft_line::shaft_line().assemble().unwrap();
     let m = fe::modes(&sys, 10, &EigenOptions::default()).unwrap();
     let f = m.frequencies_hz();
     assert!(f[..6].iter().all(|x| x.abs() < 1e-4), "{f:?}");
@@ -99,8 +104,8 @@ fn multiplicity_larger_than_the_block_is_recovered() {
     // all interface nodes of the reference line clamped: the 13 spans decouple and the four
     // 11 m spans give an 8-fold eigenvalue (2 planes), the three 10.5 m spans a 6-fold one.
     // A block of 4 cannot see all 8 in exact arithmetic; the Sturm check must catch it.
-    let mut model = reference::shaft_line();
-    for name in reference::INTERFACE_NODES {
+    let mut model = shaft_line::shaft_line();
+    for name in shaft_line::INTERFACE_NODES {
         model.fix(name, DofMask::ALL).unwrap();
     }
     let sys = model.assemble().unwrap();
@@ -111,10 +116,10 @@ fn multiplicity_larger_than_the_block_is_recovered() {
     };
     let f = fe::modes(&sys, 14, &opts).unwrap().frequencies_hz();
     // the same spectrum from the per-span dense solution inside Craig-Bampton
-    let free = reference::shaft_line().assemble().unwrap();
+    let free = shaft_line::shaft_line().assemble().unwrap();
     let r = fe::reduce(
         &free,
-        &reference::interface_nodes(),
+        &shaft_line::interface_nodes(),
         &fe::ReductionOptions {
             selection: fe::ModeSelection::Count(14),
             ..Default::default()
@@ -141,7 +146,9 @@ fn multiplicity_larger_than_the_block_is_recovered() {
 fn oblique_beam_with_reference_vector_matches_the_axis_aligned_one() {
     // a general section (Iy != Iz) along x, and the same beam rotated so that x -> a, with the
     // reference vector rotated likewise (z -> R z): identical physics, identical spectrum
-    use driveline::fe::{BeamModel, GeneralSection, Section};
+    use driveline::fe::BeamModel;
+    use driveline::fe::GeneralSection;
+    use driveline::fe::Section;
     use nalgebra::{Rotation3, Vector3};
     let sec = Section::general(GeneralSection {
         area: 0.02,

@@ -1,9 +1,16 @@
 //! Bad input gives typed errors, never a panic.
 
-use driveline::fe::{
-    self, BeamModel, DofMask, EigenOptions, FeError, GeneralSection, Material, Section, Segment,
-    ShaftLineSpec, ShearModel,
-};
+use driveline::fe;
+use driveline::fe::BeamModel;
+use driveline::fe::DofMask;
+use driveline::fe::EigenOptions;
+use driveline::fe::FeError;
+use driveline::fe::GeneralSection;
+use driveline::fe::Material;
+use driveline::fe::Section;
+use driveline::fe::Segment;
+use driveline::fe::ShaftLineSpec;
+use driveline::fe::ShearModel;
 
 fn simple() -> BeamModel {
     let mut m = BeamModel::new();

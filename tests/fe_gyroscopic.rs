@@ -1,8 +1,14 @@
 //! Gyroscopic matrix: sign convention, skew symmetry, frame invariance, and the whirl
 //! split of a disk on a massless cantilever against its closed form.
 
+use driveline::fe;
+use driveline::fe::BeamModel;
+use driveline::fe::DofMask;
+use driveline::fe::Material;
+use driveline::fe::Section;
+use driveline::fe::ShearModel;
+use driveline::fe::WhirlDirection;
 use driveline::fe::sparse::Sparse;
-use driveline::fe::{self, BeamModel, DofMask, Material, Section, ShearModel, WhirlDirection};
 
 fn dense(a: &Sparse) -> Vec<Vec<f64>> {
     let mut d = vec![vec![0.0; a.ncols()]; a.nrows()];
@@ -189,7 +195,9 @@ fn gyroscopic_matrix_sign_skew_and_frame_invariance() {
         }
     }
     // the reference line: G skew-symmetric to round-off
-    let sys = fe::reference::shaft_line().assemble().unwrap();
+    let sys = driveline::reference::shaft_line::shaft_line()
+        .assemble()
+        .unwrap();
     let gl = sys.g().unwrap();
     let gd = dense(gl);
     let max = gd.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
@@ -210,7 +218,8 @@ fn gyroscopic_matrix_sign_skew_and_frame_invariance() {
 /// distributed beam G (the disk test checks the lumped one).
 #[test]
 fn spinning_simply_supported_rayleigh_beam() {
-    use driveline::fe::{Segment, ShaftLineSpec};
+    use driveline::fe::Segment;
+    use driveline::fe::ShaftLineSpec;
     let (len, d, omega) = (3.0, 0.5, 2000.0);
     let mut model = ShaftLineSpec {
         x_start: 0.0,

@@ -1,8 +1,13 @@
 //! Matrix Market import/export: bitwise round trips, an imported model that reproduces the
 //! native frequencies and reduction, and typed errors (file and line) on bad input.
 
-use driveline::fe::matrix_market::{self as mm, Symmetry};
-use driveline::fe::{self, DofMask, EigenOptions, FeError, reference};
+use driveline::fe;
+use driveline::fe::DofMask;
+use driveline::fe::EigenOptions;
+use driveline::fe::FeError;
+use driveline::fe::matrix_market as mm;
+use driveline::fe::matrix_market::Symmetry;
+use driveline::reference::shaft_line;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -23,7 +28,7 @@ fn same_bits(a: &fe::sparse::Sparse, b: &fe::sparse::Sparse) -> bool {
 
 #[test]
 fn full_model_round_trip_is_bitwise_and_gives_the_native_frequencies() {
-    let native = reference::shaft_line().assemble().unwrap();
+    let native = shaft_line::shaft_line().assemble().unwrap();
     let dir = tmp("full");
     let files = mm::export_system(&native, &dir, "line").unwrap();
     let imported = mm::import_system(&files.k, &files.m, files.g.as_deref(), &files.dofs).unwrap();
@@ -61,10 +66,10 @@ fn full_model_round_trip_is_bitwise_and_gives_the_native_frequencies() {
         .fold(0.0, f64::max);
     assert!(worst < 1e-12, "imported vs native frequencies: {worst:e}");
     // the imported full model reduces with the same Craig-Bampton code
-    let ifs = reference::interface_nodes();
-    let ra = fe::reduce(&native, &ifs, &reference::paper_options()).unwrap();
-    let rb = fe::reduce(&imported, &ifs, &reference::paper_options()).unwrap();
-    let fixed = reference::support_coordinates(&ra).unwrap();
+    let ifs = shaft_line::interface_nodes();
+    let ra = fe::reduce(&native, &ifs, &shaft_line::paper_options()).unwrap();
+    let rb = fe::reduce(&imported, &ifs, &shaft_line::paper_options()).unwrap();
+    let fixed = shaft_line::support_coordinates(&ra).unwrap();
     let la = ra.modes(&fixed, 20).unwrap().0;
     let lb = rb.modes(&fixed, 20).unwrap().0;
     let worst_r = la
@@ -79,11 +84,11 @@ fn full_model_round_trip_is_bitwise_and_gives_the_native_frequencies() {
 
 #[test]
 fn reduced_model_round_trip_is_bitwise() {
-    let sys = reference::shaft_line().assemble().unwrap();
+    let sys = shaft_line::shaft_line().assemble().unwrap();
     let r = fe::reduce(
         &sys,
-        &reference::interface_nodes(),
-        &reference::paper_options(),
+        &shaft_line::interface_nodes(),
+        &shaft_line::paper_options(),
     )
     .unwrap();
     let dir = tmp("reduced");

@@ -1,12 +1,16 @@
 //! The reference shaft line of reference-gearbox.md ("Shaft line"): mesh, gravity
 //! reactions, Craig-Bampton with the paper's 90 modes and with the default cut-off.
 
-use driveline::fe::{self, EigenOptions, ReductionWarning, WhirlDirection, reference};
+use driveline::fe;
+use driveline::fe::EigenOptions;
+use driveline::fe::ReductionWarning;
+use driveline::fe::WhirlDirection;
+use driveline::reference::shaft_line;
 use std::f64::consts::PI;
 
 #[test]
 fn mesh_matches_the_description() {
-    let model = reference::shaft_line();
+    let model = shaft_line::shaft_line();
     assert_eq!(model.nodes.len(), 437);
     assert_eq!(model.elements.len(), 436);
     for e in &model.elements {
@@ -23,7 +27,7 @@ fn mesh_matches_the_description() {
     assert_eq!(x("flange"), -1.0);
     assert_eq!(x("propeller"), -110.0);
     assert_eq!(x("TB"), -3.0);
-    for (i, &bx) in reference::BEARING_X.iter().enumerate() {
+    for (i, &bx) in shaft_line::BEARING_X.iter().enumerate() {
         assert!((x(&format!("B{}", i + 1)) - bx).abs() < 1e-12);
     }
     // mass: rho pi/4 (0.6^2 - 0.25^2) 109 m + 30 000 kg propeller
@@ -33,12 +37,12 @@ fn mesh_matches_the_description() {
 
 #[test]
 fn gravity_reactions_are_positive_and_sum_to_the_weight() {
-    let sys = reference::supported_line().assemble().unwrap();
+    let sys = shaft_line::supported_line().assemble().unwrap();
     let sol = fe::solve_static(&sys, &sys.gravity_load(), &[]).unwrap();
     let weight = 9.81 * (7850.0 * PI / 4.0 * (0.36 - 0.0625) * 109.0 + 30_000.0);
     let mut sum = 0.0;
     println!("bearing reactions under gravity, straight alignment (N):");
-    for name in reference::BEARINGS {
+    for name in shaft_line::BEARINGS {
         let n = sys.node_index(&name.into()).unwrap();
         let r = sol.reaction[6 * n + 2];
         println!("  {name:>4}: {r:12.1}");
@@ -76,14 +80,14 @@ fn gravity_reactions_are_positive_and_sum_to_the_weight() {
 /// the default cut-off basis, both reduced with the same supports applied to interface DOFs.
 #[test]
 fn craig_bampton_paper_count_vs_default_cutoff() {
-    let free = reference::shaft_line().assemble().unwrap();
-    let sup = reference::supported_line().assemble().unwrap();
+    let free = shaft_line::shaft_line().assemble().unwrap();
+    let sup = shaft_line::supported_line().assemble().unwrap();
     let full = fe::modes(&sup, 60, &EigenOptions::default())
         .unwrap()
         .frequencies_hz();
-    let ifs = reference::interface_nodes();
+    let ifs = shaft_line::interface_nodes();
 
-    let paper = fe::reduce(&free, &ifs, &reference::paper_options()).unwrap();
+    let paper = fe::reduce(&free, &ifs, &shaft_line::paper_options()).unwrap();
     assert_eq!(
         paper.n(),
         90,
@@ -104,7 +108,7 @@ fn craig_bampton_paper_count_vs_default_cutoff() {
         paper.warnings()
     );
 
-    let default = fe::reduce(&free, &ifs, &reference::default_options()).unwrap();
+    let default = fe::reduce(&free, &ifs, &shaft_line::default_options()).unwrap();
     assert!(
         !default
             .warnings()
@@ -117,10 +121,12 @@ fn craig_bampton_paper_count_vs_default_cutoff() {
         next - f[f.len() - 1] > 1e-3 * f[f.len() - 1],
         "cut inside a cluster"
     );
-    assert!(f[f.len() - 1] < reference::DEFAULT_CUTOFF_HZ && next >= reference::DEFAULT_CUTOFF_HZ);
+    assert!(
+        f[f.len() - 1] < shaft_line::DEFAULT_CUTOFF_HZ && next >= shaft_line::DEFAULT_CUTOFF_HZ
+    );
 
     let freqs = |r: &fe::ReducedModel| -> Vec<f64> {
-        let fixed = reference::support_coordinates(r).unwrap();
+        let fixed = shaft_line::support_coordinates(r).unwrap();
         r.modes(&fixed, 60)
             .unwrap()
             .0
@@ -131,7 +137,7 @@ fn craig_bampton_paper_count_vs_default_cutoff() {
     let (fp, fd) = (freqs(&paper), freqs(&default));
     println!(
         "supported line: full FE vs Craig-Bampton, paper 90 coords vs default cut-off {} Hz ({} coords)",
-        reference::DEFAULT_CUTOFF_HZ,
+        shaft_line::DEFAULT_CUTOFF_HZ,
         default.n()
     );
     let (mut worst_p, mut worst_d) = (0.0f64, 0.0f64);
@@ -159,18 +165,18 @@ fn craig_bampton_paper_count_vs_default_cutoff() {
 
 #[test]
 fn reduced_line_static_gravity_is_exact_and_whirl_splits() {
-    let free = reference::shaft_line().assemble().unwrap();
-    let sup = reference::supported_line().assemble().unwrap();
+    let free = shaft_line::shaft_line().assemble().unwrap();
+    let sup = shaft_line::supported_line().assemble().unwrap();
     let exact = fe::solve_static(&sup, &sup.gravity_load(), &[])
         .unwrap()
         .displacement;
     let r = fe::reduce(
         &free,
-        &reference::interface_nodes(),
-        &reference::default_options(),
+        &shaft_line::interface_nodes(),
+        &shaft_line::default_options(),
     )
     .unwrap();
-    let fixed = reference::support_coordinates(&r).unwrap();
+    let fixed = shaft_line::support_coordinates(&r).unwrap();
     let q = r.solve_static(r.gravity_load(), &fixed).unwrap();
     let u = r.recover(&q).unwrap();
     let umax = exact.iter().fold(0.0f64, |a, b| a.max(b.abs()));
@@ -187,14 +193,14 @@ fn reduced_line_static_gravity_is_exact_and_whirl_splits() {
     let full = fe::solve_static(&sup, &sup.gravity_load(), &[]).unwrap();
     let p = fe::reduce(
         &free,
-        &reference::interface_nodes(),
-        &reference::paper_options(),
+        &shaft_line::interface_nodes(),
+        &shaft_line::paper_options(),
     )
     .unwrap();
-    let pf = reference::support_coordinates(&p).unwrap();
+    let pf = shaft_line::support_coordinates(&p).unwrap();
     let qp = p.solve_static(p.gravity_load(), &pf).unwrap();
     let mut worst_r = 0.0f64;
-    for name in reference::BEARINGS {
+    for name in shaft_line::BEARINGS {
         let c = p.interface_coordinates(name).unwrap()[2];
         let kq: f64 = (0..p.n()).map(|j| p.stiffness()[(c, j)] * qp[j]).sum();
         let n = sup.node_index(&name.into()).unwrap();

@@ -1,11 +1,14 @@
 //! The reduced shaft line as a flexible body inside the multibody system: spinning at
 //! 140 rpm on its bearing constraints under gravity, it has the static FE reactions.
 
-use driveline::fe::{self, reference};
+use driveline::fe;
 use driveline::prelude::*;
-use driveline::reference_models::spinning_line::spinning_shaft_line;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::reference::shaft_line;
+use driveline::reference::spinning_line::spinning_shaft_line;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 const W: f64 = 14.6608; // 140 rpm
 
@@ -14,9 +17,9 @@ fn model(options: fe::ReductionOptions) -> (Model, fe::ReducedModel) {
 }
 
 fn fe_reactions() -> Vec<f64> {
-    let sys = reference::supported_line().assemble().unwrap();
+    let sys = shaft_line::supported_line().assemble().unwrap();
     let sol = fe::solve_static(&sys, &sys.gravity_load(), &[]).unwrap();
-    reference::BEARINGS
+    shaft_line::BEARINGS
         .iter()
         .map(|name| sol.reaction[6 * sys.node_index(&(*name).into()).unwrap() + 2])
         .collect()
@@ -25,12 +28,12 @@ fn fe_reactions() -> Vec<f64> {
 #[test]
 fn spinning_shaft_line_has_static_fe_reactions() {
     let exact = fe_reactions();
-    let (m, _) = model(reference::default_options());
+    let (m, _) = model(shaft_line::default_options());
     // direct steady state at 140 rpm
     let mut s = State::initial(&m);
     let rep = solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
     let mut worst: f64 = 0.0;
-    for (i, name) in reference::BEARINGS.iter().enumerate() {
+    for (i, name) in shaft_line::BEARINGS.iter().enumerate() {
         let r = m.element_output(name, "force_z_n", &s).unwrap();
         worst = worst.max(((r - exact[i]) / exact[i]).abs());
     }
@@ -46,7 +49,7 @@ fn spinning_shaft_line_has_static_fe_reactions() {
     // time integration: 10 s at 140 rpm (23 revolutions), released from the undeformed
     // line; Rayleigh damping (alpha = 2/s: zeta = 3 % at the first lateral modes, ~5 Hz)
     // lets the sag vibration decay; the reaction is averaged over the last second
-    let mut opts = reference::default_options();
+    let mut opts = shaft_line::default_options();
     opts.damping = fe::Damping::Rayleigh {
         alpha: 2.0,
         beta: 1e-4,

@@ -1,8 +1,9 @@
 //! The gear-pair benchmark model: time integration to steady state against the closed form.
 
-use driveline::reference_models::GearPair;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::GearPair;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 #[test]
 fn gear_pair_settles_to_closed_form() {
@@ -34,7 +35,8 @@ fn gear_pair_settles_to_closed_form() {
 
 #[test]
 fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
-    use driveline::solvers::steady::{SteadyOptions, solve_steady};
+    use driveline::solvers::steady::SteadyOptions;
+    use driveline::solvers::steady::solve_steady;
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     // initial guess: the nominal speed pattern (ratio 4), not the answer
@@ -71,9 +73,12 @@ fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
 
 #[test]
 fn direct_steady_state_equals_settled_time_integration() {
-    use driveline::sensors::SensorSpec;
-    use driveline::solvers::settle::{SettleOptions, SettleRule, run_to_steady_state};
-    use driveline::solvers::steady::{SteadyOptions, solve_steady};
+    use driveline::solvers::sensors::SensorSpec;
+    use driveline::solvers::settle::SettleOptions;
+    use driveline::solvers::settle::SettleRule;
+    use driveline::solvers::settle::run_to_steady_state;
+    use driveline::solvers::steady::SteadyOptions;
+    use driveline::solvers::steady::solve_steady;
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     let el = |e: &str, q: &str| SensorSpec::Element {
@@ -112,7 +117,7 @@ fn direct_steady_state_equals_settled_time_integration() {
     sd.v[3] = 400.0;
     sd.v[9] = -100.0;
     solve_steady(&m, &mut sd, SteadyOptions::default()).unwrap();
-    let mut direct = driveline::sensors::Recorder::new(&m, &channels, 0.0).unwrap();
+    let mut direct = driveline::solvers::sensors::Recorder::new(&m, &channels, 0.0).unwrap();
     let dv = direct.measure(&m, &sd);
     eprintln!("settled at {:.3} s", settled.settle_time);
     for (i, name) in settled.names.iter().enumerate() {

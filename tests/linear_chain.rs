@@ -7,10 +7,15 @@
 //! the elastic mode is `w^2 = k (1/J1 + 1/J2)` with all strain energy in the one spring and
 //! the kinetic energy shared equally.
 
-use driveline::reference_models::TorsionalChain;
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind, modes};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::TorsionalChain;
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::linearize::linearize;
+use driveline::solvers::modal::ModalMethod;
+use driveline::solvers::modal::ModalOptions;
+use driveline::solvers::modal::ModeKind;
+use driveline::solvers::modal::MotionKind;
+use driveline::solvers::modal::modes;
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::f64::consts::PI;
 

@@ -6,11 +6,18 @@
 //! `1 / (2 zeta sqrt(1 - zeta^2) k)`.
 
 use driveline::prelude::*;
-use driveline::solvers::frequency_response::{
-    FrfMethod, FrfOptions, HarmonicLoad, Response, frequency_response,
-};
-use driveline::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, modes};
+use driveline::solvers::frequency_response::FrfMethod;
+use driveline::solvers::frequency_response::FrfOptions;
+use driveline::solvers::frequency_response::HarmonicLoad;
+use driveline::solvers::frequency_response::Response;
+use driveline::solvers::frequency_response::frequency_response;
+use driveline::solvers::linearize::LinearError;
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::linearize::linearize;
+use driveline::solvers::modal::ModalMethod;
+use driveline::solvers::modal::ModalOptions;
+use driveline::solvers::modal::ModeKind;
+use driveline::solvers::modal::modes;
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -253,7 +260,7 @@ fn bad_inputs_are_typed_errors() {
     .unwrap_err();
     assert!(matches!(err, LinearError::InvalidInput(_)));
     // a state of another model
-    let other = driveline::reference_models::GearPair::benchmark()
+    let other = driveline::reference::GearPair::benchmark()
         .builder()
         .compile()
         .unwrap();

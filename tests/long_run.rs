@@ -5,11 +5,15 @@
 //! 10^6-step run (100 s) is ignored by default:
 //! `cargo test --release --test long_run -- --ignored --nocapture`.
 
+use driveline::model::Observer;
 use driveline::prelude::*;
-use driveline::reference_models::GearPair;
-use driveline::sensors::{Recorder, SensorSpec};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::solvers::transient::{GeneralizedAlpha, Observer, TransientOptions};
+use driveline::reference::GearPair;
+use driveline::solvers::sensors::Recorder;
+use driveline::solvers::sensors::SensorSpec;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicIsize, Ordering};
 

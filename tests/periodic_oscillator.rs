@@ -11,14 +11,15 @@
 //!   `4 N` periodic recurrences for the parametric case. The shooting solution must equal
 //!   the discrete one to Newton tolerance, and approach the continuous one at second order.
 
-use driveline::elements::connector::relative_twist;
+use driveline::elements::loads::UserLoad;
 use driveline::error::SolveError;
-use driveline::loads::UserLoad;
+use driveline::model::connector::relative_twist;
 use driveline::prelude::*;
-use driveline::sensors::SensorSpec;
-use driveline::solvers::periodic::{
-    Cycle, PeriodicOptions, PeriodicSolution, periodic_steady_state,
-};
+use driveline::solvers::periodic::Cycle;
+use driveline::solvers::periodic::PeriodicOptions;
+use driveline::solvers::periodic::PeriodicSolution;
+use driveline::solvers::periodic::periodic_steady_state;
+use driveline::solvers::sensors::SensorSpec;
 use nalgebra::{Complex, DMatrix, DVector, Vector3};
 use std::f64::consts::PI;
 

@@ -20,14 +20,21 @@
 //! - Energy balance of the integrator: work of the loads = change of kinetic and elastic
 //!   energy + dissipation, to a tolerance derived from the step size.
 
-use driveline::assembly::{JacobianRequest, Workspace, assemble};
+use driveline::assembly::JacobianRequest;
+use driveline::assembly::Workspace;
+use driveline::assembly::assemble;
 use driveline::elements::beam::QuillShaft;
-use driveline::elements::gear_mesh::{GearMesh, Helix};
-use driveline::elements::{Coefficients, ElementOutput};
-use driveline::fe::{Material, Section, ShearModel};
+use driveline::elements::gear_mesh::GearMesh;
+use driveline::elements::gear_mesh::Helix;
+use driveline::fe::Material;
+use driveline::fe::Section;
+use driveline::fe::ShearModel;
+use driveline::model::Coefficients;
+use driveline::model::ElementOutput;
+use driveline::model::retract::retract;
 use driveline::prelude::*;
-use driveline::solvers::config::retract;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 

@@ -27,11 +27,14 @@
 //! this cross-check that is not yet right (they fail today; see each one's comment).
 #![cfg(feature = "rapier")]
 
-use driveline::model::table::Table;
+use driveline::math::table::Table;
 use driveline::prelude::*;
-use driveline::sensors::{Recorder, SensorSpec};
-use driveline::solvers::statics::{StaticOptions, solve_static};
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
+use driveline::solvers::sensors::Recorder;
+use driveline::solvers::sensors::SensorSpec;
+use driveline::solvers::statics::StaticOptions;
+use driveline::solvers::statics::solve_static;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude as rp;
 

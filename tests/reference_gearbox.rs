@@ -2,9 +2,12 @@
 //! counts, and the hard-mounted steady state against closed forms and symmetry.
 
 use driveline::io::scenario::Scenario;
-use driveline::reference_models::gearbox::{self, ReferenceGearbox, ShaftLineModes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::gearbox;
+use driveline::reference::gearbox::ReferenceGearbox;
+use driveline::reference::gearbox::ShaftLineModes;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
 use std::path::Path;
 
 #[test]

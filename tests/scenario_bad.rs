@@ -6,7 +6,8 @@
 mod corpus;
 
 use corpus::corpus;
-use driveline::io::scenario::{Scenario, ScenarioError};
+use driveline::io::scenario::Scenario;
+use driveline::io::scenario::ScenarioError;
 use std::path::Path;
 
 fn load_and_compile(p: &Path) -> Result<(), ScenarioError> {

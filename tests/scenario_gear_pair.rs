@@ -2,9 +2,10 @@
 //! steady state.
 
 use driveline::io::scenario::Scenario;
-use driveline::reference_models::GearPair;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::GearPair;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
 use std::path::Path;
 
 #[test]

@@ -4,10 +4,11 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::Model;
-use driveline::model::spec::build::coupling_coefficients;
-use driveline::model::spec::*;
-use driveline::solvers::statics::{StaticOptions, solve_static};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::solvers::statics::StaticOptions;
+use driveline::solvers::statics::solve_static;
+use driveline::spec::build::coupling_coefficients;
+use driveline::spec::*;
 
 fn static_state(model: &Model) -> State {
     let mut s = State::initial(model);

@@ -2,7 +2,7 @@
 //! equal spec through JSON), and the written file is itself valid.
 
 use driveline::io::scenario::Scenario;
-use driveline::model::spec::ModelSpec;
+use driveline::spec::ModelSpec;
 use std::path::{Path, PathBuf};
 
 fn scenarios() -> Vec<PathBuf> {
@@ -79,7 +79,7 @@ fn save_writes_atomically_and_reads_back() {
 
 #[test]
 fn a_spec_built_in_code_with_unplaced_joints_round_trips() {
-    use driveline::model::spec::*;
+    use driveline::spec::*;
     let mut s = ModelSpec::new("code");
     s.bodies.push(
         BodySpec::new(

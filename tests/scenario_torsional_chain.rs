@@ -4,9 +4,10 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::Model;
-use driveline::reference_models::TorsionalChain;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::TorsionalChain;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 fn run(model: &Model, opts: TransientOptions, t_end: f64) -> Vec<f64> {
     let mut state = State::initial(model);

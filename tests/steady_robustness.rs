@@ -4,8 +4,9 @@
 //! diverged; the damped step closes the gaps and converges.
 
 use driveline::io::scenario::Scenario;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
 
 #[test]
 fn steady_state_from_the_rest_equilibrium_converges() {
@@ -13,7 +14,7 @@ fn steady_state_from_the_rest_equilibrium_converges() {
     let model = sc.compile().unwrap();
     let mut nominal = State::initial(&model);
     let a = solve_steady(&model, &mut nominal, SteadyOptions::default()).unwrap();
-    let mut rest = sc.spec.rest_state(&model).unwrap();
+    let mut rest = driveline::analyses::chock::rest_state(&sc.spec, &model).unwrap();
     let open_meshes = ["M1_LL", "M2_UR"]
         .iter()
         .filter(|m| model.element_output(m, "contact_state", &rest).unwrap() == 0.0)

@@ -4,15 +4,20 @@
 //! from the written scenario file.
 
 use driveline::analyses::suspension::SuspensionDesign;
-use driveline::analyses::suspension_full::{
-    SuspensionFullError, SuspensionStudy, read_layout, suspension_comparison, with_design,
-};
-use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
+use driveline::analyses::suspension_full::SuspensionFullError;
+use driveline::analyses::suspension_full::SuspensionStudy;
+use driveline::analyses::suspension_full::read_layout;
+use driveline::analyses::suspension_full::suspension_comparison;
+use driveline::analyses::suspension_full::with_design;
+use driveline::analyses::synthesis::Objective;
+use driveline::analyses::synthesis::SynthesisOptions;
+use driveline::analyses::synthesis::synthesize_reference;
 use driveline::io::report::SteadyStateReport;
 use driveline::io::scenario::Scenario;
-use driveline::reference_models::ReferenceGearbox;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::ReferenceGearbox;
+use driveline::solvers::steady::SteadyOptions;
+use driveline::solvers::steady::solve_steady;
 
 #[test]
 fn layout_reads_back_the_reference_design() {
@@ -166,7 +171,7 @@ fn hard_mounted_counterpart_loads_match_the_reference_scenario() {
     let derived =
         driveline::analyses::synthesis::hard_mounted(&ReferenceGearbox::resilient().spec(), "case")
             .unwrap();
-    let loads = |spec: &driveline::model::spec::ModelSpec| {
+    let loads = |spec: &driveline::spec::ModelSpec| {
         let m = spec.to_builder().unwrap().compile().unwrap();
         let mut s = State::initial(&m);
         solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();

@@ -2,18 +2,21 @@
 //! reference shaft line's first 10 torsional and first 10 bending frequencies, and a
 //! stepped shaft with a disk.
 
-use driveline::analyses::tmm::{self, FreeVibrationOptions, free_vibration};
-use driveline::fe::{self, DofMask, EigenOptions};
+use driveline::analyses::tmm::FreeVibrationOptions;
+use driveline::analyses::tmm::free_vibration;
+use driveline::fe;
+use driveline::fe::DofMask;
+use driveline::fe::EigenOptions;
 
 /// FE modes of the supported reference line (element length `h`) with only the DOFs in
 /// `keep` free at every node.
 fn fe_modes_h(keep: &[usize], count: usize, h: f64) -> Vec<f64> {
-    let mut spec = fe::reference::shaft_line_spec();
+    let mut spec = driveline::reference::shaft_line::shaft_line_spec();
     spec.max_element_length = h;
     let mut model = spec.mesh().unwrap();
-    let (m, ip, id) = fe::reference::PROPELLER;
+    let (m, ip, id) = driveline::reference::shaft_line::PROPELLER;
     model.add_point_mass("propeller", m, ip, id).unwrap();
-    fe::reference::add_supports(&mut model).unwrap();
+    driveline::reference::shaft_line::add_supports(&mut model).unwrap();
     let mask = DofMask(std::array::from_fn(|i| !keep.contains(&i)));
     for n in 0..model.nodes.len() {
         model.fix(n, mask).unwrap();
@@ -31,7 +34,7 @@ fn fe_modes(keep: &[usize], count: usize) -> Vec<f64> {
 
 #[test]
 fn reference_line_torsion_first_ten() {
-    let chain = tmm::reference::torsional_chain().unwrap();
+    let chain = driveline::reference::tmm_line::torsional_chain().unwrap();
     let fv = free_vibration(&chain, &FreeVibrationOptions::up_to(160.0)).unwrap();
     assert!(fv.check.unwrap().passed);
     let t = fv.frequencies_hz();
@@ -54,7 +57,7 @@ fn reference_line_torsion_first_ten() {
 
 #[test]
 fn reference_line_bending_first_ten() {
-    let chain = tmm::reference::bending_chain().unwrap();
+    let chain = driveline::reference::tmm_line::bending_chain().unwrap();
     let fv = free_vibration(&chain, &FreeVibrationOptions::up_to(30.0)).unwrap();
     let ck = fv.check.unwrap();
     eprintln!("{ck:?}, {} evaluations", fv.evaluations);

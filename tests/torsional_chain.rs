@@ -1,9 +1,10 @@
 //! The torsional chain (N = 10) at t = 2 s against the exact solution of its linear ODE.
 
 use driveline::model::ModelBuilder;
-use driveline::reference_models::TorsionalChain;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::TorsionalChain;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 fn run(n: usize, h: f64) -> (f64, f64) {
     let chain = TorsionalChain::benchmark(n);

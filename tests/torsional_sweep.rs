@@ -2,7 +2,9 @@
 //! rejects inconsistent shards; the resonance speed rises with the coupling stiffness
 //! (seed 001, conclusion 4).
 
-use driveline::analyses::sweep::{self, Shard, SweepSpec};
+use driveline::analyses::sweep;
+use driveline::analyses::sweep::Shard;
+use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
 
 fn small_time_domain_spec() -> SweepSpec {

@@ -7,9 +7,10 @@
 
 use driveline::elements::gear_mesh::MeshHarmonic;
 use driveline::model::Model;
-use driveline::reference_models::GearPair;
-use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use driveline::state::State;
+use driveline::model::State;
+use driveline::reference::GearPair;
+use driveline::solvers::transient::GeneralizedAlpha;
+use driveline::solvers::transient::TransientOptions;
 
 /// Mean gear speed over the last 0.2 s of a 1 s run from rest.
 fn mean_speed(reuse: bool, tol: f64) -> f64 {

@@ -2,6 +2,7 @@
 //! synthesis, transfer matrices.
 
 pub mod alignment;
+pub mod chock;
 pub mod signals;
 pub mod suspension;
 pub mod suspension_full;
@@ -9,4 +10,3 @@ pub mod sweep;
 pub mod synthesis;
 pub mod tmm;
 pub mod torsional;
-pub mod uuv;

@@ -18,10 +18,12 @@
 //! assert_eq!(sweep::merge(parts).unwrap(), whole);
 //! ```
 
-use crate::analyses::torsional::{
-    self, ForcedPoint, ModalModel, TimeDomainOptions, TorsionalError,
-};
-use crate::analyses::uuv;
+use crate::analyses::torsional;
+use crate::analyses::torsional::ForcedPoint;
+use crate::analyses::torsional::ModalModel;
+use crate::analyses::torsional::TimeDomainOptions;
+use crate::analyses::torsional::TorsionalError;
+use crate::reference::uuv;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 

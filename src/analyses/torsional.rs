@@ -1,4 +1,4 @@
-//! Torsional studies of seed 001 on the reference UUV shaft ([`crate::analyses::uuv`]):
+//! Torsional studies of seed 001 on the reference UUV shaft ([`crate::reference::uuv`]):
 //! natural frequencies against coupling stiffness (Table 2), forced response to a torque
 //! ripple with modal damping in closed form (frequency domain) and by time integration
 //! with the seed's metrics RMS, PPV and FFA (Figs. 8, 10, 11), and the impact test (impulse
@@ -19,9 +19,15 @@
 //! assert!((h.re * k - 1.0).abs() < 1e-9);
 //! ```
 
-use crate::analyses::signals::{self, ImpulseOptions, SignalError};
-use crate::analyses::tmm::{self, C64, FreeVibrationOptions, TmmError};
-use crate::analyses::uuv::{self, TorsionalFe};
+use crate::analyses::signals;
+use crate::analyses::signals::ImpulseOptions;
+use crate::analyses::signals::SignalError;
+use crate::analyses::tmm;
+use crate::analyses::tmm::C64;
+use crate::analyses::tmm::FreeVibrationOptions;
+use crate::analyses::tmm::TmmError;
+use crate::reference::uuv;
+use crate::reference::uuv::TorsionalFe;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -2,9 +2,11 @@
 //! residuals and the iteration matrix in the model's fixed sparsity pattern. Nothing here
 //! allocates after [`Workspace::new`].
 
-use crate::elements::{Coefficients, ElementContext, ElementOutput};
+use crate::model::Coefficients;
+use crate::model::ElementContext;
+use crate::model::ElementOutput;
 use crate::model::Model;
-use crate::state::State;
+use crate::model::State;
 
 /// Scratch space for element evaluation, sized once per model.
 #[derive(Debug, Clone)]
@@ -126,7 +128,7 @@ fn evaluate_into(
     state: &State,
     ws: &mut Workspace,
     i: usize,
-    e: &dyn crate::elements::Element,
+    e: &dyn crate::model::Element,
     coeffs: Coefficients,
     want_jac: bool,
     zero: bool,

@@ -13,11 +13,14 @@
 //! The beam's mass is not part of the element: split it to the end bodies (see
 //! [`QuillShaft::end_mass`]); the paper does the same.
 
-use super::Output;
 use super::bushing::Bushing;
-use super::connector::{Connector, ConnectorOut, Kinematics};
-use crate::fe::{Material, Section, ShearModel, beam_local_stiffness};
+use crate::fe::Material;
+use crate::fe::Section;
+use crate::fe::ShearModel;
+use crate::fe::beam_local_stiffness;
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::{Matrix6, Vector3};
 
 /// A quill shaft (beam) between two bodies.

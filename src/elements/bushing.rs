@@ -16,10 +16,11 @@
 //! increment in A's frame). Hence Newton's third law about any point and a symmetric
 //! stiffness for conservative bushings.
 
-use super::Output;
-use super::connector::{Connector, ConnectorOut, Kinematics};
-use crate::math::{Quat, Real};
-use crate::model::table::Table;
+use crate::math::Quat;
+use crate::math::Real;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// A linear (optionally tabulated) 6-DOF spring-damper between two markers.

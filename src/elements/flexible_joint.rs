@@ -1,11 +1,12 @@
 //! Joints between a rigid body and a flexible body's interface node, and kinematic
 //! constraints on flexible-body coordinates (bearings of a shaft line).
 
-use super::Output;
-use super::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
 use super::torsional_spring::twist_gradient;
-use crate::loads::TorqueLaw;
-use crate::math::{Quat, Real};
+use crate::elements::loads::TorqueLaw;
+use crate::math::Quat;
+use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
 use nalgebra::Vector3;
 
 /// How an interface node of a flexible body is joined to a rigid body's marker.

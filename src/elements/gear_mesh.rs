@@ -19,10 +19,10 @@
 //! components of this line-of-action force (`M = F r_b1`). The torsional stiffness of the
 //! paper (referred to the pinion) is `K = k r_b1^2`.
 
-use super::Output;
-use super::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
 use super::torsional_spring::twist_gradient;
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
 use nalgebra::{Matrix3, Vector3};
 
 /// External (opposite rotation) or internal (ring gear, same rotation) mesh.

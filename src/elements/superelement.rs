@@ -9,8 +9,8 @@
 //! speed of a chosen coordinate (the flange torsion), so the gyroscopic coupling follows the
 //! train's actual speed.
 
-use super::{Connectivity, Element, ElementContext, ElementOutput, Output};
 use crate::fe::ReducedModel;
+use crate::model::{Connectivity, Element, ElementContext, ElementOutput, Output};
 
 /// A reduced flexible body.
 #[derive(Clone, Debug)]

@@ -1,9 +1,9 @@
 //! Torsional spring-damper between two markers about marker A's x axis, acting on the
 //! unwrapped relative spin angle (valid through any number of revolutions).
 
-use super::Output;
-use super::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
 use nalgebra::{Matrix3, Vector3};
 
 /// Gradient `dphi/deps` of the twist angle of `q_rel = q_A^* q_B` about `axis` (A's frame)

@@ -21,13 +21,14 @@
 //!
 //! ## Example: build the reference line, reduce it, get frequencies
 //! ```
-//! use driveline::fe::{self, reference};
-//! let system = reference::shaft_line().assemble()?;
+//! use driveline::fe;
+//! use driveline::reference::shaft_line;
+//! let system = shaft_line::shaft_line().assemble()?;
 //! assert_eq!(system.n_dofs(), 2622);
-//! let reduced = fe::reduce(&system, &reference::interface_nodes(), &reference::paper_options())?;
+//! let reduced = fe::reduce(&system, &shaft_line::interface_nodes(), &shaft_line::paper_options())?;
 //! assert_eq!(reduced.n(), 90);
 //! // supported line (bearings fixed in the reduced model), lowest frequencies in Hz
-//! let fixed = reference::support_coordinates(&reduced)?;
+//! let fixed = shaft_line::support_coordinates(&reduced)?;
 //! let (lambda, _shapes) = reduced.modes(&fixed, 4)?;
 //! let hz: Vec<f64> = lambda.iter().map(|&l| fe::lambda_to_hz(l)).collect();
 //! assert!(hz[0] > 1.0 && hz[0] < 20.0);
@@ -46,7 +47,6 @@ pub mod matrix_market;
 pub mod mesh;
 pub mod model;
 pub mod reduced;
-pub mod reference;
 pub mod section;
 pub mod sparse;
 pub mod statics;

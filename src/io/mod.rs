@@ -1,7 +1,6 @@
-//! Input and output: scenario files, atomic result files, the command line.
+//! Input and output: scenario files, atomic result files, reports and plots.
 
 pub mod atomic;
-pub mod cli;
 pub mod plot;
 pub mod report;
 pub mod scenario;

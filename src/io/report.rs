@@ -3,10 +3,12 @@
 //! command-line contract (`steady_state.speeds_rad_s`, `bearings[]`, `meshes[]`,
 //! `couplings[]`, `case`, `isolators[]`).
 
-use crate::model::spec::{CouplingJointSpec, ModelSpec};
-use crate::model::{ElementId, Model};
-use crate::nodes::NodeInit;
-use crate::state::State;
+use crate::model::ElementId;
+use crate::model::Model;
+use crate::model::State;
+use crate::model::nodes::NodeInit;
+use crate::spec::CouplingJointSpec;
+use crate::spec::ModelSpec;
 use serde::Serialize;
 use std::collections::BTreeMap;
 

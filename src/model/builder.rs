@@ -3,7 +3,7 @@
 //! ```
 //! use driveline::model::{ModelBuilder, RigidBody, Marker};
 //! use driveline::elements::constraint::revolute::RevoluteJoint;
-//! use driveline::loads::{ConstantLoad, LoadFrame};
+//! use driveline::elements::loads::{ConstantLoad, LoadFrame};
 //!
 //! let mut b = ModelBuilder::new();
 //! b.add_body(RigidBody::new("disk").mass(10.0).inertia_diag([0.5, 0.25, 0.25]));
@@ -15,8 +15,9 @@
 //! assert_eq!(model.n_multipliers(), 5);
 //! ```
 
-use crate::elements::Element;
-use crate::elements::connector::{AutoDiff, Connector};
+use crate::model::Element;
+use crate::model::connector::AutoDiff;
+use crate::model::connector::Connector;
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
 /// A rigid body: mass, centre of mass, inertia, initial pose and twist.

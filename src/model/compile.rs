@@ -2,13 +2,19 @@
 
 use super::builder::{MarkerPose, ModelBuilder};
 use super::{BodyInfo, DofGroup, ElementLayout, MarkerInfo, Model};
-use crate::elements::body::BodyElement;
-use crate::elements::{Coefficients, Element, ElementContext, ElementOutput};
 use crate::error::CompileError;
 use crate::math::sparse::SparsePattern;
-use crate::model::ids::{MarkerId, NodeId};
-use crate::nodes::{Node, NodeInit, NodeKind};
-use crate::state::State;
+use crate::model::Coefficients;
+use crate::model::Element;
+use crate::model::ElementContext;
+use crate::model::ElementOutput;
+use crate::model::State;
+use crate::model::body::BodyElement;
+use crate::model::ids::MarkerId;
+use crate::model::ids::NodeId;
+use crate::model::nodes::Node;
+use crate::model::nodes::NodeInit;
+use crate::model::nodes::NodeKind;
 use nalgebra::{Isometry3, Matrix3, Translation3};
 use std::collections::{HashMap, HashSet};
 

@@ -3,21 +3,29 @@
 //! and produces an immutable [`Model`] with resolved indices, DOF offsets and the fixed
 //! sparsity pattern of the system.
 
+pub mod body;
 pub mod builder;
 mod compile;
+pub mod connector;
+pub mod element;
 pub mod ids;
-pub mod mass_properties;
-pub mod spec;
-pub mod table;
+pub mod nodes;
+pub mod observer;
+pub mod retract;
+pub mod state;
 
 pub use builder::{Marker, ModelBuilder, RigidBody};
+pub use element::{
+    Coefficients, Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output,
+    RigidNodeState,
+};
 pub use ids::{ElementId, MarkerId, NodeId};
+pub use observer::Observer;
+pub use state::{RigidPose, State};
 
-use crate::elements::{Element, ElementContext, Output};
 use crate::math::sparse::SparsePattern;
-use crate::nodes::{Node, RIGID_DOF_NAMES};
-use crate::state::State;
 use nalgebra::{Isometry3, Matrix3, Vector3};
+use nodes::{Node, RIGID_DOF_NAMES};
 
 /// A frame on a node (or on ground when `node` is `None`).
 #[derive(Clone, Debug)]

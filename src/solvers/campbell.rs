@@ -28,10 +28,10 @@
 //!
 //! # Example: the gear pair from rest to twice its steady speed
 //! ```
-//! use driveline::reference_models::GearPair;
+//! use driveline::reference::GearPair;
 //! use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
 //! use driveline::solvers::steady::{SteadyOptions, solve_steady};
-//! use driveline::state::State;
+//! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let mut base = State::initial(&model);
@@ -50,9 +50,16 @@
 //! ```
 
 use crate::model::Model;
-use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use crate::solvers::modal::{ModalOptions, ModeSet, MotionKind, Whirl, mat_vec, modes};
-use crate::state::State;
+use crate::model::State;
+use crate::solvers::linearize::LinearError;
+use crate::solvers::linearize::LinearizeOptions;
+use crate::solvers::linearize::linearize;
+use crate::solvers::modal::ModalOptions;
+use crate::solvers::modal::ModeSet;
+use crate::solvers::modal::MotionKind;
+use crate::solvers::modal::Whirl;
+use crate::solvers::modal::mat_vec;
+use crate::solvers::modal::modes;
 use faer::Mat;
 use nalgebra::Complex;
 use rayon::prelude::*;

@@ -25,13 +25,13 @@
 //!
 //! # Example: the pinion bearing's force under a harmonic torque on the pinion
 //! ```
-//! use driveline::loads::LoadFrame;
-//! use driveline::reference_models::GearPair;
+//! use driveline::elements::loads::LoadFrame;
+//! use driveline::reference::GearPair;
 //! use driveline::solvers::frequency_response::{
 //!     FrfOptions, HarmonicLoad, Response, frequency_response, linear_grid,
 //! };
 //! use driveline::solvers::linearize::{LinearizeOptions, linearize};
-//! use driveline::state::State;
+//! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let lin = linearize(&model, &State::initial(&model), &LinearizeOptions::default()).unwrap();
@@ -43,10 +43,11 @@
 //! assert!(frf.responses[0].magnitude.iter().all(|m| m.is_finite()));
 //! ```
 
-use crate::loads::LoadFrame;
+use crate::elements::loads::LoadFrame;
 use crate::model::Model;
-use crate::solvers::config::retract;
-use crate::solvers::linearize::{LinearError, LinearModel};
+use crate::model::retract::retract;
+use crate::solvers::linearize::LinearError;
+use crate::solvers::linearize::LinearModel;
 use crate::solvers::modal::complex_serde;
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
@@ -396,7 +397,7 @@ fn response_gradient(
                         hint: format!(" (available: {})", names.join(", ")),
                     }
                 })?;
-                let value = |s: &crate::state::State| model.element_outputs(id, s)[k].value;
+                let value = |s: &crate::model::State| model.element_outputs(id, s)[k].value;
                 let layout = model.layout(id);
                 let mut dq = vec![0.0; n];
                 let mut sp = state.clone();

@@ -39,10 +39,10 @@
 //!
 //! # Example: the gear pair at its steady state
 //! ```
-//! use driveline::reference_models::GearPair;
+//! use driveline::reference::GearPair;
 //! use driveline::solvers::linearize::{LinearizeOptions, linearize_steady};
 //! use driveline::solvers::steady::SteadyOptions;
-//! use driveline::state::State;
+//! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let mut guess = State::initial(&model);
@@ -58,13 +58,17 @@
 //! assert_eq!(lin.dof_names()[3], "body pinion dof rx");
 //! ```
 
-use crate::elements::{Coefficients, ElementOutput};
 use crate::error::SolveError;
 use crate::math::sparse::SparsePattern;
-use crate::model::{ElementId, Model};
-use crate::nodes::NodeKind;
-use crate::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
-use crate::state::State;
+use crate::model::Coefficients;
+use crate::model::ElementId;
+use crate::model::ElementOutput;
+use crate::model::Model;
+use crate::model::State;
+use crate::model::nodes::NodeKind;
+use crate::solvers::steady::SteadyOptions;
+use crate::solvers::steady::SteadyReport;
+use crate::solvers::steady::solve_steady;
 use faer::Mat;
 use nalgebra::{Matrix3, Vector3};
 

@@ -9,15 +9,15 @@
 //! - [`frequency_response`]: harmonic loads at markers, direct complex solution.
 
 pub mod campbell;
-pub mod config;
 mod diagnose;
 pub mod frequency_response;
 pub mod linearize;
 pub mod modal;
 pub mod periodic;
+pub mod sensors;
 pub mod settle;
 pub mod statics;
 pub mod steady;
 pub mod transient;
 
-pub use transient::{GeneralizedAlpha, Observer, TransientOptions, TransientStats};
+pub use transient::{GeneralizedAlpha, TransientOptions, TransientStats};

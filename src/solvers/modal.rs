@@ -28,10 +28,10 @@
 //!
 //! # Example: all modes of the gear pair at rest
 //! ```
-//! use driveline::reference_models::GearPair;
+//! use driveline::reference::GearPair;
 //! use driveline::solvers::linearize::{LinearizeOptions, linearize};
 //! use driveline::solvers::modal::{ModalOptions, modes};
-//! use driveline::state::State;
+//! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let lin = linearize(&model, &State::initial(&model), &LinearizeOptions::default()).unwrap();
@@ -50,7 +50,8 @@
 //! ```
 
 use crate::math::rotation::orthogonal_unit;
-use crate::solvers::linearize::{LinearError, LinearModel};
+use crate::solvers::linearize::LinearError;
+use crate::solvers::linearize::LinearModel;
 use faer::{Mat, Side};
 use nalgebra::{Complex, Matrix3, Vector3};
 use serde::{Deserialize, Serialize};

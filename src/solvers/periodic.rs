@@ -71,10 +71,10 @@
 //! # Example
 //! ```
 //! use driveline::elements::gear_mesh::MeshHarmonic;
-//! use driveline::reference_models::GearPair;
-//! use driveline::sensors::SensorSpec;
+//! use driveline::reference::GearPair;
+//! use driveline::solvers::sensors::SensorSpec;
 //! use driveline::solvers::periodic::{Cycle, PeriodicOptions, periodic_steady_state};
-//! use driveline::state::State;
+//! use driveline::model::State;
 //!
 //! // the gear-pair benchmark with a 10 % first-harmonic mesh-stiffness variation, z_1 = 25
 //! let ripple = MeshHarmonic { order: 1, amplitude: 0.1, phase: 0.0 };
@@ -100,12 +100,15 @@
 use crate::error::SolveError;
 use crate::math::rotation::orthogonal_unit;
 use crate::model::Model;
-use crate::nodes::NodeKind;
-use crate::sensors::{Recorder, SensorSpec};
-use crate::solvers::config::retract;
-use crate::solvers::steady::{SteadyOptions, solve_steady};
-use crate::solvers::transient::{GeneralizedAlpha, TransientOptions};
-use crate::state::State;
+use crate::model::State;
+use crate::model::nodes::NodeKind;
+use crate::model::retract::retract;
+use crate::solvers::sensors::Recorder;
+use crate::solvers::sensors::SensorSpec;
+use crate::solvers::steady::SteadyOptions;
+use crate::solvers::steady::solve_steady;
+use crate::solvers::transient::GeneralizedAlpha;
+use crate::solvers::transient::TransientOptions;
 use nalgebra::{Complex, DMatrix, DVector, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -674,7 +677,7 @@ pub fn periodic_steady_state(
     }
 
     // 2. the reference body and every node's advance per unit reference advance
-    let omega = |node: &crate::nodes::Node| {
+    let omega = |node: &crate::model::nodes::Node| {
         let o = node.dof_offset;
         Vector3::new(state.v[o + 3], state.v[o + 4], state.v[o + 5])
     };

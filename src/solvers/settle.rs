@@ -6,9 +6,14 @@
 
 use crate::error::SolveError;
 use crate::model::Model;
-use crate::sensors::{Recorder, SensorError, SensorSpec};
-use crate::solvers::transient::{GeneralizedAlpha, Observer, TransientOptions, TransientStats};
-use crate::state::State;
+use crate::model::Observer;
+use crate::model::State;
+use crate::solvers::sensors::Recorder;
+use crate::solvers::sensors::SensorError;
+use crate::solvers::sensors::SensorSpec;
+use crate::solvers::transient::GeneralizedAlpha;
+use crate::solvers::transient::TransientOptions;
+use crate::solvers::transient::TransientStats;
 
 /// When the run counts as settled.
 #[derive(Clone, Copy, Debug, PartialEq)]

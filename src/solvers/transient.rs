@@ -17,13 +17,18 @@
 //! With the spatial angular velocity and spin-invariant element rows, a train spinning
 //! about fixed axes keeps a valid factorisation for thousands of steps.
 
-use crate::assembly::{JacobianRequest, Workspace, assemble};
-use crate::elements::Coefficients;
-use crate::error::{Contributor, SolveError};
-use crate::math::sparse::{LuFailure, SparseLu};
+use crate::assembly::JacobianRequest;
+use crate::assembly::Workspace;
+use crate::assembly::assemble;
+use crate::error::Contributor;
+use crate::error::SolveError;
+use crate::math::sparse::LuFailure;
+use crate::math::sparse::SparseLu;
+use crate::model::Coefficients;
 use crate::model::Model;
-use crate::solvers::config::{retract, retract_scaled};
-use crate::state::State;
+use crate::model::State;
+use crate::model::retract::retract;
+use crate::model::retract::retract_scaled;
 
 /// Adaptive step-size control on the local error of the positions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,25 +95,6 @@ pub struct TransientStats {
     pub residuals: usize,
     /// Jacobian assemblies and numeric factorisations.
     pub factorizations: usize,
-}
-
-/// Called after every accepted step; return `false` to stop the run.
-pub trait Observer {
-    /// Observe the state after an accepted step.
-    fn observe(&mut self, model: &Model, state: &State) -> bool;
-}
-
-/// An observer that does nothing.
-impl Observer for () {
-    fn observe(&mut self, _: &Model, _: &State) -> bool {
-        true
-    }
-}
-
-impl<F: FnMut(&Model, &State) -> bool> Observer for F {
-    fn observe(&mut self, model: &Model, state: &State) -> bool {
-        self(model, state)
-    }
 }
 
 /// The generalized-alpha integrator for one model (owns the factorisation and scratch).
@@ -642,7 +628,7 @@ impl<'m> GeneralizedAlpha<'m> {
         &mut self,
         state: &mut State,
         t_end: f64,
-        observer: &mut dyn Observer,
+        observer: &mut dyn crate::model::Observer,
     ) -> Result<TransientStats, SolveError> {
         let t0 = state.t;
         let mut n: u64 = 0;

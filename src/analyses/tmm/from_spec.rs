@@ -34,7 +34,7 @@
 //! ```
 
 use super::{Boundary, Chain, Field, Motion, Point, Spring};
-use crate::model::spec::*;
+use crate::spec::*;
 use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 
@@ -404,7 +404,7 @@ pub(crate) enum LineEvent {
     /// a lumped mass: name, mass, polar inertia, diametral inertia
     Lumped(String, f64, f64, f64),
     /// an interface to a body that belongs to the rest of the train: the line alone is
-    /// held in torsion there (the convention of `fe::reference::add_supports`)
+    /// held in torsion there (the convention of `driveline::reference::shaft_line::add_supports`)
     Held(String),
 }
 
@@ -495,7 +495,7 @@ pub(crate) fn line_view<'a>(
 /// bending), point masses and the bodies attached only to it (a propeller) lumped at their
 /// stations, its supports as rigid lateral supports in bending, and in torsion the angle
 /// held at interfaces to bodies of the rest of the train (the line-alone convention of
-/// [`crate::fe::reference::add_supports`]: "the gearbox holds the spin angle"). Both ends
+/// [`crate::reference::shaft_line::add_supports`]: "the gearbox holds the spin angle"). Both ends
 /// are otherwise free.
 ///
 /// ```
@@ -631,7 +631,8 @@ pub fn alignment_line(
     spec: &ModelSpec,
     name: &str,
 ) -> Result<crate::analyses::alignment::ShaftLine, SpecChainError> {
-    use crate::analyses::alignment::{Bearing, ShaftLine};
+    use crate::analyses::alignment::Bearing;
+    use crate::analyses::alignment::ShaftLine;
     let v = line_view(spec, name)?;
     let iso = v.flex.origin.isometry();
     let gx = |s: f64| (iso * nalgebra::Point3::new(s, 0.0, 0.0)).x;
@@ -713,7 +714,10 @@ impl QuillLine {
 ///   beams) is lumped at the link: the total weight is the scenario's;
 /// - gravity is the scenario's magnitude, or [`STANDARD_GRAVITY`] when it has none.
 pub fn quill_alignment_line(spec: &ModelSpec) -> Result<QuillLine, SpecChainError> {
-    use crate::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
+    use crate::analyses::alignment::Bearing;
+    use crate::analyses::alignment::Coupling;
+    use crate::analyses::alignment::CouplingKind;
+    use crate::analyses::alignment::ShaftLine;
     let c = torsional_chain(spec)?;
     let first_q = spec.quill_shafts.first().ok_or_else(|| {
         SpecChainError::NotAChain("the scenario has no quill shafts to make a line of".into())

@@ -47,12 +47,12 @@ mod check;
 pub mod from_spec;
 pub mod matrices;
 mod propagate;
-pub mod reference;
 mod search;
 
 pub use search::{FreeVibration, FreeVibrationOptions, RootCheck, TmmMode, free_vibration};
 
-use crate::fe::{Material, Section};
+use crate::fe::Material;
+use crate::fe::Section;
 use serde::{Deserialize, Serialize};
 
 /// Complex scalar of the frequency-domain analyses.

@@ -1,9 +1,11 @@
 //! Fixed joint (a flange): coincident origins and parallel frames.
 
 use super::{coincident_points, perpendicular_axes};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 
 /// Fixed joint between markers whose frames coincide initially.
 #[derive(Clone, Debug)]

@@ -10,8 +10,8 @@ pub mod fixed;
 pub mod revolute;
 pub mod speed;
 
-use super::connector::{ConnectorOut, Kinematics};
 use crate::math::Real;
+use crate::model::connector::{ConnectorOut, Kinematics};
 use nalgebra::Vector3;
 
 /// Rows `p_B - p_A = 0` (global) with their reactions; `lam` are the three multipliers.

@@ -1,9 +1,11 @@
 //! Revolute joint (ideal bearing): coincident origins and B's x axis along A's x axis.
 
 use super::{coincident_points, perpendicular_axes};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 
 /// Revolute joint about marker A's x axis; B spins freely about its own x axis.
 #[derive(Clone, Debug)]

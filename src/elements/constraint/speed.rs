@@ -2,11 +2,14 @@
 //! `phi0 + integral of Omega(t) dt`. Written at position level (a rheonomic holonomic
 //! constraint) so that index-3 integration does not drift.
 
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
 use crate::elements::torsional_spring::twist_gradient;
 use crate::math::Real;
-use crate::model::table::Table;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
+use crate::model::connector::relative_twist;
 use nalgebra::Vector3;
 
 /// A spin speed as a function of time.

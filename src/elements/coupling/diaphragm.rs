@@ -28,10 +28,12 @@
 
 use super::flexible::{AxialLaw, ElasticCore, elastic_connector};
 use super::{KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
-use crate::model::table::Table;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

@@ -5,7 +5,7 @@
 //!
 //! ```
 //! use driveline::elements::coupling::disc::DiscCoupling;
-//! use driveline::model::table::Table;
+//! use driveline::math::table::Table;
 //! // a hardening curve: 1 kN at 1 mm, 5 kN at 2 mm (odd-symmetric)
 //! let curve = Table::new(vec![-2e-3, -1e-3, 0.0, 1e-3, 2e-3], vec![-5e3, -1e3, 0.0, 1e3, 5e3]).unwrap();
 //! let c = DiscCoupling::new("disc", "a", "b", curve).torsion(1e6, 0.0).bending(5e4, 0.0).radial(1e8, 0.0);
@@ -14,10 +14,12 @@
 
 use super::flexible::{AxialLaw, ElasticCore, elastic_connector};
 use super::{KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
-use crate::model::table::Table;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 
 /// Disc coupling between markers `a` and `b` (A's x axis along the shaft).
 #[derive(Clone, Debug)]

@@ -16,10 +16,12 @@
 //! ```
 
 use super::{Deflection, KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
-use crate::model::table::Table;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 use nalgebra::Vector3;
 
 /// The axial law of a coupling.
@@ -136,7 +138,9 @@ impl ElasticCore {
         motion: crate::analyses::tmm::Motion,
         speed: f64,
     ) -> crate::analyses::tmm::Point {
-        use crate::analyses::tmm::{Motion, Point, Spring};
+        use crate::analyses::tmm::Motion;
+        use crate::analyses::tmm::Point;
+        use crate::analyses::tmm::Spring;
         match motion {
             Motion::Axial => {
                 let (k, c) = match &self.axial {

@@ -13,7 +13,7 @@
 //!
 //! ```
 //! use driveline::elements::coupling::fluid::{FluidCoupling, SpeedSource};
-//! use driveline::model::table::Table;
+//! use driveline::math::table::Table;
 //! let k = Table::new(vec![0.0, 100.0], vec![2e4, 5e4]).unwrap();   // N m/rad vs rad/s
 //! let c = Table::new(vec![0.0, 100.0], vec![40.0, 25.0]).unwrap(); // N m s/rad vs rad/s
 //! let f = FluidCoupling::new("fluid", "impeller", "runner", k, c, SpeedSource::Input, 0.0);
@@ -22,11 +22,14 @@
 //! ```
 
 use super::{TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
-use crate::analyses::tmm::{Point, Spring};
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
+use crate::analyses::tmm::Point;
+use crate::analyses::tmm::Spring;
 use crate::math::Real;
-use crate::model::table::Table;
+use crate::math::table::Table;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 use nalgebra::Vector3;
 
 /// The speed that selects the coefficients.

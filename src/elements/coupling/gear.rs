@@ -36,9 +36,11 @@
 use super::{
     KC, MancusoParams, TWIST_MEMORY, apply, commit_twist, deflection, init_twist, mancuso_generic,
 };
-use crate::elements::Output;
-use crate::elements::connector::{Connector, ConnectorOut, Kinematics};
 use crate::math::Real;
+use crate::model::Output;
+use crate::model::connector::Connector;
+use crate::model::connector::ConnectorOut;
+use crate::model::connector::Kinematics;
 use nalgebra::Vector3;
 
 /// Axial lock-up and sliding parameters.
@@ -155,7 +157,8 @@ impl GearCoupling {
     }
     /// The lumped bending spring as the transfer-matrix point of a moment release.
     pub fn tmm_bending_point(&self) -> crate::analyses::tmm::Point {
-        use crate::analyses::tmm::{Point, Spring};
+        use crate::analyses::tmm::Point;
+        use crate::analyses::tmm::Spring;
         if self.bending.k > 0.0 || self.bending.c > 0.0 {
             Point::Hinge(Some(Spring::damped(self.bending.k, self.bending.c)))
         } else {

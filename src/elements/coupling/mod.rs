@@ -35,9 +35,9 @@ pub mod fluid;
 pub mod gear;
 pub mod linearization;
 
-use super::connector::{Kinematics, MarkerKin, relative_twist};
-use super::torsional_spring::twist_gradient;
+use crate::elements::torsional_spring::twist_gradient;
 use crate::math::Real;
+use crate::model::connector::{Kinematics, MarkerKin, relative_twist};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -125,7 +125,7 @@ pub fn deflection<T: Real>(k: &Kinematics<'_, T>, mem: &[f64]) -> Deflection<T> 
 /// moment, twist torque) to B and, reversed, to A.
 pub fn apply<T: Real>(
     k: &Kinematics<'_, T>,
-    out: &mut super::connector::ConnectorOut<'_, T>,
+    out: &mut crate::model::connector::ConnectorOut<'_, T>,
     def: &Deflection<T>,
     f_d: &Vector3<T>,
     f_tilt: &Vector3<T>,
@@ -321,7 +321,10 @@ impl FlangeEquivalent {
         motion: crate::analyses::tmm::Motion,
         material: &crate::fe::Material,
     ) -> Result<Vec<crate::analyses::tmm::Item>, crate::fe::FeError> {
-        use crate::analyses::tmm::{Field, Item, Motion, Point};
+        use crate::analyses::tmm::Field;
+        use crate::analyses::tmm::Item;
+        use crate::analyses::tmm::Motion;
+        use crate::analyses::tmm::Point;
         let sec = crate::fe::Section::solid_circle(self.diameter)?;
         let (field, ends) = match motion {
             Motion::Axial => (

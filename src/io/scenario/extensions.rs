@@ -1,13 +1,13 @@
 //! The drivetrain extension elements (everything URDF lacks), read with roxmltree. Values
 //! may carry unit suffixes (see [`super::units`]); references are checked by
-//! [`ModelSpec::validate`](crate::model::spec::ModelSpec::validate) and reported at the
+//! [`ModelSpec::validate`](crate::spec::ModelSpec::validate) and reported at the
 //! referring element.
 
 use super::ScenarioError;
 use super::read::{Reader, origin};
 use super::units::Dim;
 use super::xml::El;
-use crate::model::spec::*;
+use crate::spec::*;
 
 type R<T> = Result<T, ScenarioError>;
 

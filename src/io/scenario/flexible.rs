@@ -6,7 +6,7 @@ use super::extensions::six;
 use super::read::{Reader, origin};
 use super::units::Dim;
 use super::xml::El;
-use crate::model::spec::*;
+use crate::spec::*;
 
 type R<T> = Result<T, ScenarioError>;
 

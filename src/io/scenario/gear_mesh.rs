@@ -5,7 +5,7 @@ use super::read::{Reader, origin};
 use super::units::Dim;
 use super::xml::El;
 use crate::elements::iso6336::E_STEEL_ISO;
-use crate::model::spec::*;
+use crate::spec::*;
 
 type R<T> = Result<T, ScenarioError>;
 

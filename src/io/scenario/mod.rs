@@ -34,9 +34,12 @@ mod xml;
 pub use builtin::BUILTIN;
 
 use crate::error::CompileError;
-use crate::model::spec::build::owner;
-use crate::model::spec::{AssetRoot, ModelSpec, SpecError};
-use crate::model::{Model, ModelBuilder};
+use crate::model::Model;
+use crate::model::ModelBuilder;
+use crate::spec::AssetRoot;
+use crate::spec::ModelSpec;
+use crate::spec::SpecError;
+use crate::spec::build::owner;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -263,9 +266,10 @@ impl Scenario {
         self.located(e.item(), e.to_string())
     }
 
-    /// The model builder (see [`ModelSpec::to_builder`]), errors located.
+    /// The model builder (see [`ModelSpec::to_builder`]; chocked mounts get their
+    /// preloads from [`crate::analyses::chock`]), errors located.
     pub fn to_builder(&self) -> Result<ModelBuilder, ScenarioError> {
-        self.spec.to_builder().map_err(|e| self.spec_error(&e))
+        crate::analyses::chock::builder(&self.spec).map_err(|e| self.spec_error(&e))
     }
 
     /// Build and compile the model, errors located.
@@ -281,7 +285,7 @@ impl ModelSpec {
     /// warnings).
     ///
     /// ```
-    /// use driveline::model::spec::ModelSpec;
+    /// use driveline::spec::ModelSpec;
     /// let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/torsional_chain.urdf");
     /// let spec = ModelSpec::from_file(path)?;
     /// assert_eq!(spec.bodies.len(), 10);

@@ -4,7 +4,10 @@
 use super::units::Dim;
 use super::xml::{Cx, El};
 use super::{Loc, Scenario, ScenarioError, ScenarioWarning, SourceMap};
-use crate::model::spec::{AssetRoot, GROUND, ModelSpec, Pose};
+use crate::spec::AssetRoot;
+use crate::spec::GROUND;
+use crate::spec::ModelSpec;
+use crate::spec::Pose;
 use std::collections::HashMap;
 
 /// Top-level elements: URDF's, then the extensions.

@@ -7,7 +7,7 @@
 //! child are written as `<loop_joint>` extension elements.
 
 use super::units::{fmt, fmt_all};
-use crate::model::spec::*;
+use crate::spec::*;
 use std::collections::HashSet;
 
 /// An XML attribute value, escaped.

@@ -1,7 +1,7 @@
 //! Writing gear meshes and flexible bodies (the element types pending in the engine).
 
 use super::write::{X, six};
-use crate::model::spec::*;
+use crate::spec::*;
 
 pub(super) fn gear_mesh(g: &GearMeshSpec) -> X {
     let mut x = X::new("gear_mesh")

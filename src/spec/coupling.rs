@@ -1,0 +1,631 @@
+//! Couplings (seed 000, "Modeling of ... couplings"; seed 001 eq. 4-6) and Hertzian ball
+//! bearings (seed 001 eq. 1-3) as spec items: plain data with SI values, turned into the
+//! element types of [`crate::elements::coupling`] and
+//! [`crate::elements::bearing::ball_element`] by [`ModelSpec::to_builder`].
+//!
+//! Both attach like the other two-body elements: a frame `origin` in the parent's link
+//! frame whose x axis is the shaft (bearing) axis, attached to both bodies at the initial
+//! configuration. For a coupling the parent is the driving side (marker A), for a ball
+//! bearing the parent is the housing (outer ring, often `"ground"`) and the child the shaft
+//! (inner ring).
+//!
+//! ```
+//! use driveline::spec::*;
+//! let mut spec = ModelSpec::new("hub_on_coupling");
+//! spec.bodies.push(BodySpec::new(
+//!     "hub",
+//!     MassSpec::Inertial(InertialSpec::new(1.0, [1e-3, 6e-4, 6e-4])),
+//! ));
+//! spec.couplings.push(CouplingSpec {
+//!     name: "coupling".into(),
+//!     parent: "ground".into(),
+//!     child: "hub".into(),
+//!     origin: Pose::default(),
+//!     kind: CouplingKindSpec::Elastomeric {
+//!         axial: SpringDamperSpec::new(2.0e5, 0.0),
+//!         radial: SpringDamperSpec::new(1.0e6, 0.0),
+//!         bending: SpringDamperSpec::new(2.0e3, 0.0),
+//!         torsion: SpringDamperSpec::new(300.0 * 180.0 / std::f64::consts::PI, 0.0),
+//!     },
+//! });
+//! let model = spec.to_builder()?.compile()?;
+//! assert_eq!(model.n_dof(), 6);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use super::validate::{Names, R, invalid, nonneg, pos, table};
+use super::*;
+use crate::elements::bearing::ball_element::BallBearingElement;
+use crate::elements::bearing::hertz_ball::Arrangement;
+use crate::elements::bearing::hertz_ball::BallBearing;
+use crate::elements::bearing::hertz_ball::BallBearingGeometry;
+use crate::elements::coupling::MancusoParams;
+use crate::elements::coupling::diaphragm::DiaphragmCoupling;
+use crate::elements::coupling::diaphragm::DiaphragmPlate;
+use crate::elements::coupling::disc::DiscCoupling;
+use crate::elements::coupling::flexible::FlexibleCoupling;
+use crate::elements::coupling::fluid::FluidCoupling;
+use crate::elements::coupling::fluid::SpeedSource;
+use crate::elements::coupling::gear::GearCoupling;
+use crate::model::ModelBuilder;
+
+/// A linear spring-damper pair (N/m and N s/m, or N m/rad and N m s/rad).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpringDamperSpec {
+    /// Stiffness.
+    #[serde(default)]
+    pub stiffness: f64,
+    /// Viscous damping.
+    #[serde(default)]
+    pub damping: f64,
+}
+
+impl SpringDamperSpec {
+    /// A spring-damper.
+    pub fn new(stiffness: f64, damping: f64) -> Self {
+        Self { stiffness, damping }
+    }
+}
+
+/// Axial lock-up and sliding of a gear coupling (seed 000: the teeth slide axially "so long
+/// as the axial force is larger than the frictional force").
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GearAxialSpec {
+    /// Lock-up spring (N/m).
+    pub stiffness: f64,
+    /// Damping of the locked spring (N s/m).
+    #[serde(default)]
+    pub damping: f64,
+    /// Tooth friction coefficient.
+    pub friction: f64,
+    /// Pitch radius of the teeth (m).
+    pub pitch_radius: f64,
+    /// Pressure angle (rad).
+    pub pressure_angle: f64,
+    /// Torque-independent friction force (N).
+    #[serde(default)]
+    pub friction_force: f64,
+}
+
+/// Mancuso's moments of a misaligned gear coupling (seed 000, Fig. 24).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MancusoSpec {
+    /// Tooth friction coefficient `mu`.
+    pub friction: f64,
+    /// Pitch radius `R` (m).
+    pub pitch_radius: f64,
+    /// Angle `chi` subtended by the tooth contact range (rad).
+    pub contact_angle: f64,
+    /// Hub tooth crowning radius `R_c` (m).
+    pub crown_radius: f64,
+    /// Switch-on sharpness angle `psi_s` (rad).
+    pub sharpness: f64,
+}
+
+/// The speed that selects a fluid coupling's coefficients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluidSpeedSpec {
+    /// The impeller's spin (the abscissa of seed 000 Figs. 33-34).
+    Input,
+    /// The slip speed of the runner relative to the impeller.
+    Slip,
+}
+
+/// Which coupling, with its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum CouplingKindSpec {
+    /// Rigid flange: a fixed joint in the multibody model (seed 000, Fig. 21; the
+    /// reduced-diameter equivalent is for beam and transfer-matrix models).
+    Flange,
+    /// Gear (dental) coupling: moment release with a lumped bending spring, tooth torsion
+    /// outside a backlash, optional axial friction and Mancuso moments (seed 000, Figs.
+    /// 24-26).
+    Gear {
+        /// Radial spring-damper (the teeth carry shear).
+        radial: SpringDamperSpec,
+        /// Lumped bending spring of the release (N m/rad; 0 = pure release).
+        bending: SpringDamperSpec,
+        /// Tooth torsional spring-damper (N m/rad).
+        torsion: SpringDamperSpec,
+        /// Total torsional backlash (rad).
+        #[serde(default)]
+        backlash: f64,
+        /// Smoothing sharpness of the backlash dead zone (rad; > 0 with backlash).
+        #[serde(default)]
+        smoothing: f64,
+        /// Axial lock-up and sliding (none: no axial transmission).
+        #[serde(default)]
+        axial: Option<GearAxialSpec>,
+        /// Mancuso's friction moments.
+        #[serde(default)]
+        mancuso: Option<MancusoSpec>,
+    },
+    /// Disc coupling: tabulated axial force-deflection (seed 000, Fig. 31).
+    Disc {
+        /// Axial deflections (m), increasing.
+        deflection: Vec<f64>,
+        /// Restoring forces (N), with the sign of the deflection.
+        force: Vec<f64>,
+        /// Axial damping (N s/m).
+        #[serde(default)]
+        axial_damping: f64,
+        /// Radial spring-damper.
+        radial: SpringDamperSpec,
+        /// Bending spring-damper on the tilt.
+        bending: SpringDamperSpec,
+        /// Torsional spring-damper.
+        torsion: SpringDamperSpec,
+    },
+    /// Diaphragm coupling: circular-plate bending and axial stiffness (seed 000, Figs.
+    /// 28-29), optionally an axial stiffness table against speed (Fig. 30).
+    Diaphragm {
+        /// The plate.
+        plate: DiaphragmPlate,
+        /// Speeds (rad/s) of the axial stiffness table (empty: the plate's static value).
+        #[serde(default)]
+        speed: Vec<f64>,
+        /// Axial stiffnesses (N/m) at those speeds.
+        #[serde(default)]
+        axial_stiffness: Vec<f64>,
+        /// Axial damping (N s/m), used with the table.
+        #[serde(default)]
+        axial_damping: f64,
+        /// Radial spring-damper.
+        radial: SpringDamperSpec,
+        /// Bending damping (the stiffness comes from the plate).
+        #[serde(default)]
+        bending_damping: f64,
+        /// Torsional spring-damper.
+        torsion: SpringDamperSpec,
+    },
+    /// Fluid coupling: speed-dependent torsional stiffness and damping between impeller
+    /// (parent) and runner (child), no bending, shear or axial transfer (Figs. 33-34).
+    Fluid {
+        /// Speeds (rad/s), increasing.
+        speed: Vec<f64>,
+        /// Torsional stiffness (N m/rad) at those speeds.
+        stiffness: Vec<f64>,
+        /// Torsional damping (N m s/rad) at those speeds.
+        damping: Vec<f64>,
+        /// The speed that selects the coefficients.
+        source: FluidSpeedSpec,
+        /// Steady slip of the operating point (rad/s).
+        #[serde(default)]
+        slip: f64,
+    },
+    /// Flexible (elastomeric) coupling: a 6-DOF linear spring-damper (seed 001, eq. 4-6).
+    Elastomeric {
+        /// Axial.
+        axial: SpringDamperSpec,
+        /// Radial (both lateral directions).
+        radial: SpringDamperSpec,
+        /// Bending on the tilt.
+        bending: SpringDamperSpec,
+        /// Torsion.
+        torsion: SpringDamperSpec,
+    },
+}
+
+impl CouplingKindSpec {
+    /// The scenario name of the type (`type="..."`).
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            CouplingKindSpec::Flange => "flange",
+            CouplingKindSpec::Gear { .. } => "gear",
+            CouplingKindSpec::Disc { .. } => "disc",
+            CouplingKindSpec::Diaphragm { .. } => "diaphragm",
+            CouplingKindSpec::Fluid { .. } => "fluid",
+            CouplingKindSpec::Elastomeric { .. } => "elastomeric",
+        }
+    }
+
+    /// The linear torsional spring-damper of the coupling at rest, `(k, c)` (N m/rad,
+    /// N m s/rad), for linear torsional analyses: `None` for a rigid flange. A fluid
+    /// coupling's tables are read at speed 0, a gear coupling's backlash is ignored (use
+    /// [`crate::elements::coupling::linearization`] for an amplitude-dependent value).
+    pub fn torsion_at_rest(&self) -> Option<(f64, f64)> {
+        match self {
+            CouplingKindSpec::Flange => None,
+            CouplingKindSpec::Gear { torsion, .. }
+            | CouplingKindSpec::Disc { torsion, .. }
+            | CouplingKindSpec::Diaphragm { torsion, .. }
+            | CouplingKindSpec::Elastomeric { torsion, .. } => {
+                Some((torsion.stiffness, torsion.damping))
+            }
+            CouplingKindSpec::Fluid {
+                speed,
+                stiffness,
+                damping,
+                ..
+            } => {
+                let k = crate::math::table::Table::new(speed.clone(), stiffness.clone()).ok()?;
+                let c = crate::math::table::Table::new(speed.clone(), damping.clone()).ok()?;
+                Some((k.eval(0.0), c.eval(0.0)))
+            }
+        }
+    }
+}
+
+/// A coupling between two bodies.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CouplingSpec {
+    /// Name.
+    pub name: String,
+    /// Driving side (marker A).
+    pub parent: String,
+    /// Driven side (marker B).
+    pub child: String,
+    /// Coupling frame in the parent's link frame; x is the shaft axis.
+    #[serde(default)]
+    pub origin: Pose,
+    /// Type and parameters.
+    pub kind: CouplingKindSpec,
+}
+
+/// Where a ball bearing's geometry comes from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum BallBearingSource {
+    /// Seed 001 Table 1 entry `#n`, 1 to 4 ([`BallBearing::uuv_table1`]).
+    Table1(usize),
+    /// Explicit geometry and materials.
+    Geometry(BallBearingGeometry),
+}
+
+impl BallBearingSource {
+    /// The bearing model.
+    pub fn bearing(&self) -> Result<BallBearing, String> {
+        match self {
+            BallBearingSource::Table1(n) => BallBearing::uuv_table1(*n).map_err(|e| e.to_string()),
+            BallBearingSource::Geometry(g) => BallBearing::new(*g).map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// A Hertzian ball bearing between a housing (outer ring) and a shaft (inner ring).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BallBearingSpec {
+    /// Name.
+    pub name: String,
+    /// Housing body (outer ring), often `"ground"`.
+    pub parent: String,
+    /// Shaft body (inner ring).
+    pub child: String,
+    /// Bearing frame in the parent's link frame; x is the bearing axis.
+    #[serde(default)]
+    pub origin: Pose,
+    /// Geometry.
+    pub source: BallBearingSource,
+    /// Viscous damping of the translations (N s/m, seed 001 eq. 1).
+    #[serde(default)]
+    pub damping: f64,
+    /// Azimuth of ball 0 from +y towards +z (rad).
+    #[serde(default)]
+    pub cage_angle: f64,
+}
+
+/// An arrangement-independent check of a ball bearing's geometry: the bearing model
+/// itself validates every range (Harris & Kotzalas ch. 2 conditions).
+fn check_ball_bearing(b: &BallBearingSpec) -> R {
+    let k = "ball_bearing";
+    b.source.bearing().map_err(|e| invalid(k, &b.name, e))?;
+    nonneg(k, &b.name, "damping", b.damping)?;
+    if !b.cage_angle.is_finite() {
+        return Err(invalid(k, &b.name, "cage_angle must be finite".into()));
+    }
+    Ok(())
+}
+
+fn sd(kind: &'static str, item: &str, what: &str, s: &SpringDamperSpec) -> R {
+    nonneg(kind, item, &format!("{what}_stiffness"), s.stiffness)?;
+    nonneg(kind, item, &format!("{what}_damping"), s.damping)
+}
+
+fn check_coupling(c: &CouplingSpec) -> R {
+    let k = "coupling";
+    let n = c.name.as_str();
+    match &c.kind {
+        CouplingKindSpec::Flange => {}
+        CouplingKindSpec::Gear {
+            radial,
+            bending,
+            torsion,
+            backlash,
+            smoothing,
+            axial,
+            mancuso,
+        } => {
+            sd(k, n, "radial", radial)?;
+            sd(k, n, "bending", bending)?;
+            sd(k, n, "torsional", torsion)?;
+            nonneg(k, n, "backlash", *backlash)?;
+            nonneg(k, n, "smoothing", *smoothing)?;
+            if *backlash > 0.0 && *smoothing <= 0.0 {
+                return Err(invalid(
+                    k,
+                    n,
+                    "a backlash needs a smoothing sharpness > 0 (the dead zone is smoothed)".into(),
+                ));
+            }
+            if let Some(a) = axial {
+                pos(k, n, "axial lock-up stiffness", a.stiffness)?;
+                nonneg(k, n, "axial damping", a.damping)?;
+                nonneg(k, n, "axial friction coefficient", a.friction)?;
+                pos(k, n, "axial pitch_radius", a.pitch_radius)?;
+                nonneg(k, n, "axial friction_force", a.friction_force)?;
+                if !(a.pressure_angle.is_finite()
+                    && a.pressure_angle >= 0.0
+                    && a.pressure_angle < 0.5 * std::f64::consts::PI)
+                {
+                    return Err(invalid(
+                        k,
+                        n,
+                        format!(
+                            "pressure_angle must be in [0, 90) deg, got {} rad",
+                            a.pressure_angle
+                        ),
+                    ));
+                }
+            }
+            if let Some(m) = mancuso {
+                MancusoParams {
+                    mu: m.friction,
+                    pitch_radius: m.pitch_radius,
+                    contact_angle: m.contact_angle,
+                    crown_radius: m.crown_radius,
+                }
+                .validate()
+                .map_err(|e| invalid(k, n, format!("<mancuso>: {e}")))?;
+                pos(k, n, "mancuso sharpness", m.sharpness)?;
+            }
+        }
+        CouplingKindSpec::Disc {
+            deflection,
+            force,
+            axial_damping,
+            radial,
+            bending,
+            torsion,
+        } => {
+            table(k, n, "axial force-deflection table", deflection, force)?;
+            nonneg(k, n, "axial_damping", *axial_damping)?;
+            sd(k, n, "radial", radial)?;
+            sd(k, n, "bending", bending)?;
+            sd(k, n, "torsional", torsion)?;
+        }
+        CouplingKindSpec::Diaphragm {
+            plate,
+            speed,
+            axial_stiffness,
+            axial_damping,
+            radial,
+            bending_damping,
+            torsion,
+        } => {
+            plate
+                .bending_stiffness()
+                .map_err(|e| invalid(k, n, format!("diaphragm plate: {e}")))?;
+            if !speed.is_empty() || !axial_stiffness.is_empty() {
+                table(k, n, "axial stiffness-speed table", speed, axial_stiffness)?;
+                if let Some(v) = axial_stiffness.iter().find(|v| **v < 0.0) {
+                    return Err(invalid(
+                        k,
+                        n,
+                        format!("axial stiffness-speed table: stiffness {v} N/m is negative"),
+                    ));
+                }
+            }
+            nonneg(k, n, "axial_damping", *axial_damping)?;
+            sd(k, n, "radial", radial)?;
+            nonneg(k, n, "bending_damping", *bending_damping)?;
+            sd(k, n, "torsional", torsion)?;
+        }
+        CouplingKindSpec::Fluid {
+            speed,
+            stiffness,
+            damping,
+            slip,
+            ..
+        } => {
+            table(k, n, "stiffness-speed table", speed, stiffness)?;
+            table(k, n, "damping-speed table", speed, damping)?;
+            for (what, v) in [("stiffness", stiffness), ("damping", damping)] {
+                if let Some(x) = v.iter().find(|x| **x < 0.0) {
+                    return Err(invalid(
+                        k,
+                        n,
+                        format!("fluid coupling {what} {x} is negative"),
+                    ));
+                }
+            }
+            if !slip.is_finite() {
+                return Err(invalid(k, n, "slip must be finite".into()));
+            }
+        }
+        CouplingKindSpec::Elastomeric {
+            axial,
+            radial,
+            bending,
+            torsion,
+        } => {
+            sd(k, n, "axial", axial)?;
+            sd(k, n, "radial", radial)?;
+            sd(k, n, "bending", bending)?;
+            sd(k, n, "torsional", torsion)?;
+        }
+    }
+    Ok(())
+}
+
+impl ModelSpec {
+    /// Validate the couplings and ball bearings (references and values).
+    pub(super) fn check_couplings(&self, n: &Names<'_>) -> R {
+        for c in &self.couplings {
+            n.pair("coupling", &c.name, &c.parent, &c.child)?;
+            check_coupling(c)?;
+        }
+        for b in &self.ball_bearings {
+            n.pair("ball_bearing", &b.name, &b.parent, &b.child)?;
+            check_ball_bearing(b)?;
+        }
+        Ok(())
+    }
+}
+
+/// Add the element of coupling `c` between markers `a` (parent) and `b` (child).
+pub(super) fn add_coupling(mb: &mut ModelBuilder, c: &CouplingSpec, a: &str, b: &str) -> R {
+    let k = "coupling";
+    let n = c.name.as_str();
+    match &c.kind {
+        CouplingKindSpec::Flange => {
+            mb.add_connector(crate::elements::constraint::fixed::FixedJoint::new(n, a, b));
+        }
+        CouplingKindSpec::Gear {
+            radial,
+            bending,
+            torsion,
+            backlash,
+            smoothing,
+            axial,
+            mancuso,
+        } => {
+            let mut g = GearCoupling::new(n, a, b)
+                .radial(radial.stiffness, radial.damping)
+                .bending(bending.stiffness, bending.damping)
+                .torsion(torsion.stiffness, torsion.damping, *backlash, *smoothing);
+            if let Some(x) = axial {
+                g = g
+                    .axial_friction(
+                        x.stiffness,
+                        x.friction,
+                        x.pitch_radius,
+                        x.pressure_angle,
+                        x.friction_force,
+                    )
+                    .axial_damping(x.damping);
+            }
+            if let Some(m) = mancuso {
+                g = g.mancuso(
+                    MancusoParams {
+                        mu: m.friction,
+                        pitch_radius: m.pitch_radius,
+                        contact_angle: m.contact_angle,
+                        crown_radius: m.crown_radius,
+                    },
+                    m.sharpness,
+                );
+            }
+            mb.add_connector(g);
+        }
+        CouplingKindSpec::Disc {
+            deflection,
+            force,
+            axial_damping,
+            radial,
+            bending,
+            torsion,
+        } => {
+            let t = table(k, n, "axial force-deflection table", deflection, force)?;
+            mb.add_connector(
+                DiscCoupling::new(n, a, b, t)
+                    .axial_damping(*axial_damping)
+                    .radial(radial.stiffness, radial.damping)
+                    .bending(bending.stiffness, bending.damping)
+                    .torsion(torsion.stiffness, torsion.damping),
+            );
+        }
+        CouplingKindSpec::Diaphragm {
+            plate,
+            speed,
+            axial_stiffness,
+            axial_damping,
+            radial,
+            bending_damping,
+            torsion,
+        } => {
+            let mut d = DiaphragmCoupling::from_plate(n, a, b, plate)
+                .map_err(|e| invalid(k, n, format!("diaphragm plate: {e}")))?
+                .radial(radial.stiffness, radial.damping)
+                .bending_damping(*bending_damping)
+                .torsion(torsion.stiffness, torsion.damping);
+            if !speed.is_empty() {
+                let t = table(k, n, "axial stiffness-speed table", speed, axial_stiffness)?;
+                d = d.axial_speed_table(t, *axial_damping);
+            }
+            mb.add_connector(d);
+        }
+        CouplingKindSpec::Fluid {
+            speed,
+            stiffness,
+            damping,
+            source,
+            slip,
+        } => {
+            let kt = table(k, n, "stiffness-speed table", speed, stiffness)?;
+            let ct = table(k, n, "damping-speed table", speed, damping)?;
+            let src = match source {
+                FluidSpeedSpec::Input => SpeedSource::Input,
+                FluidSpeedSpec::Slip => SpeedSource::Slip,
+            };
+            mb.add_connector(FluidCoupling::new(n, a, b, kt, ct, src, *slip));
+        }
+        CouplingKindSpec::Elastomeric {
+            axial,
+            radial,
+            bending,
+            torsion,
+        } => {
+            mb.add_connector(
+                FlexibleCoupling::new(n, a, b)
+                    .axial(axial.stiffness, axial.damping)
+                    .radial(radial.stiffness, radial.damping)
+                    .bending(bending.stiffness, bending.damping)
+                    .torsion(torsion.stiffness, torsion.damping),
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Add the element of ball bearing `s` between the housing marker `a` and shaft marker `b`.
+pub(super) fn add_ball_bearing(mb: &mut ModelBuilder, s: &BallBearingSpec, a: &str, b: &str) -> R {
+    let bearing = s
+        .source
+        .bearing()
+        .map_err(|e| invalid("ball_bearing", &s.name, e))?;
+    mb.add_connector(
+        BallBearingElement::new(&s.name, a, b, bearing)
+            .damping(s.damping)
+            .cage_angle(s.cage_angle),
+    );
+    Ok(())
+}
+
+/// A deep-groove geometry of steel balls and rings (the defaults of the scenario reader).
+pub fn deep_groove_steel(
+    pitch_diameter: f64,
+    ball_count: usize,
+    ball_diameter: f64,
+    inner_groove_radius: f64,
+    outer_groove_radius: f64,
+    radial_clearance: f64,
+) -> BallBearingGeometry {
+    use crate::elements::bearing::hertz_ball::Material;
+    BallBearingGeometry {
+        pitch_diameter,
+        ball_count,
+        ball_diameter,
+        inner_groove_radius,
+        outer_groove_radius,
+        arrangement: Arrangement::DeepGroove { radial_clearance },
+        ball_material: Material::STEEL,
+        ring_material: Material::STEEL,
+    }
+}
