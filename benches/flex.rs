@@ -14,21 +14,14 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::fe;
-use driveline::fe::BeamModel;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
-use driveline::fe::Material;
-use driveline::fe::ModeSelection;
-use driveline::fe::NodeRef;
-use driveline::fe::ReductionOptions;
-use driveline::fe::Segment;
-use driveline::fe::ShaftLineSpec;
-use driveline::fe::ShearModel;
+use driveline::fe::{
+    BeamModel, DofMask, EigenOptions, Material, ModeSelection, NodeRef, ReductionOptions, Segment,
+    ShaftLineSpec, ShearModel,
+};
 use driveline::prelude::*;
 use driveline::reference::shaft_line;
 use driveline::reference::spinning_line::spinning_shaft_line;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
 fn shaft_20m() -> BeamModel {

@@ -12,17 +12,12 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::elements::gear_mesh::MeshHarmonic;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use driveline::reference::GearPair;
-use driveline::solvers::periodic::Cycle;
-use driveline::solvers::periodic::PeriodicOptions;
-use driveline::solvers::periodic::periodic_steady_state;
+use driveline::solvers::periodic::{Cycle, PeriodicOptions, periodic_steady_state};
 use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
 /// The nominal speed pattern (ratio 4), undeformed: the steady solvers' starting guess.

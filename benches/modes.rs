@@ -16,22 +16,13 @@
 use criterion::{
     BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
 };
-use driveline::analyses::synthesis::Objective;
-use driveline::analyses::synthesis::SynthesisOptions;
-use driveline::analyses::synthesis::synthesize_reference;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::reference::GearPair;
-use driveline::reference::ReferenceGearbox;
-use driveline::solvers::campbell::CampbellOptions;
-use driveline::solvers::campbell::ExcitationOrder;
-use driveline::solvers::campbell::campbell;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::modes;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
+use driveline::model::{Model, State};
+use driveline::reference::{GearPair, ReferenceGearbox};
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalOptions, modes};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use std::f64::consts::PI;
 use std::hint::black_box;
 

@@ -13,12 +13,9 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::model::{Model, State};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
 fn reference(name: &str) -> (Scenario, Model) {

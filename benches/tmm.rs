@@ -5,11 +5,9 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::analyses::tmm;
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::free_vibration;
+use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration};
 use driveline::fe;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
+use driveline::fe::{DofMask, EigenOptions};
 use std::hint::black_box;
 
 fn fe_first_ten(keep: &[usize]) -> Vec<f64> {

@@ -4,8 +4,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
 fn run(n: usize) -> f64 {

@@ -1,7 +1,6 @@
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 fn main() {
     let n: usize = std::env::args()
         .nth(1)

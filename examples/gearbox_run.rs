@@ -1,7 +1,6 @@
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 fn main() {
     let t_end: f64 = std::env::args()
         .nth(1)

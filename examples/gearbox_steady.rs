@@ -1,7 +1,6 @@
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 fn main() {
     for g in [ReferenceGearbox::hard(), ReferenceGearbox::resilient()] {
         let t0 = std::time::Instant::now();

@@ -4,17 +4,11 @@
 //! the flange equivalent and the fluid coupling's separation; offset optimisation with an
 //! achievable target and with an active bound.
 
-use driveline::analyses::alignment::Bearing;
-use driveline::analyses::alignment::Condition;
-use driveline::analyses::alignment::Coupling;
-use driveline::analyses::alignment::CouplingKind;
-use driveline::analyses::alignment::OptimiseOptions;
-use driveline::analyses::alignment::ReactionTargets;
-use driveline::analyses::alignment::ShaftLine;
-use driveline::analyses::alignment::optimise_offsets;
-use driveline::elements::coupling::FlangeEquivalent;
-use driveline::elements::coupling::MancusoParams;
-use driveline::elements::coupling::mancuso_moments;
+use driveline::analyses::alignment::{
+    Bearing, Condition, Coupling, CouplingKind, OptimiseOptions, ReactionTargets, ShaftLine,
+    optimise_offsets,
+};
+use driveline::elements::coupling::{FlangeEquivalent, MancusoParams, mancuso_moments};
 use driveline::fe::Material;
 use std::f64::consts::PI;
 

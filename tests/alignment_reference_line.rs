@@ -3,11 +3,9 @@
 //! central finite differences of the FE reactions, cold and hot states, and offset
 //! optimisation towards equal sharing with positive reactions.
 
-use driveline::analyses::alignment::Condition;
-use driveline::analyses::alignment::OptimiseOptions;
-use driveline::analyses::alignment::ReactionTargets;
-use driveline::analyses::alignment::optimise_offsets;
-use driveline::analyses::alignment::reference_line;
+use driveline::analyses::alignment::{
+    Condition, OptimiseOptions, ReactionTargets, optimise_offsets, reference_line,
+};
 use driveline::fe;
 use driveline::fe::DofMask;
 

@@ -5,9 +5,7 @@
 //! (sagging moments positive, w the weight per length, h the support elevation), and
 //! `R_i = w (L_i + L_{i+1})/2 + (M_{i-1} - M_i)/L_i + (M_{i+1} - M_i)/L_{i+1}`.
 
-use driveline::analyses::alignment::Bearing;
-use driveline::analyses::alignment::Condition;
-use driveline::analyses::alignment::ShaftLine;
+use driveline::analyses::alignment::{Bearing, Condition, ShaftLine};
 use driveline::fe::Material;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;

@@ -4,11 +4,9 @@
 //! is checked against finite differences in `tests/coupling_jacobians.rs`.
 
 use driveline::elements::bearing::ball_element::BallBearingElement;
-use driveline::elements::bearing::hertz_ball::BallBearing;
-use driveline::elements::bearing::hertz_ball::StaticOptions as BearingStatic;
+use driveline::elements::bearing::hertz_ball::{BallBearing, StaticOptions as BearingStatic};
 use driveline::prelude::*;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
+use driveline::solvers::statics::{StaticOptions, solve_static};
 use nalgebra::Vector3;
 
 /// Shaft on bearing `n` with its spin held by a soft torsional spring, loaded at the

@@ -126,8 +126,7 @@ fn run_reports_final_state_as_json_and_writes_csv_atomically() {
         .unwrap();
     // the same run through the library
     use driveline::io::scenario::Scenario;
-    use driveline::solvers::transient::GeneralizedAlpha;
-    use driveline::solvers::transient::TransientOptions;
+    use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
     let model = Scenario::builtin("torsional_chain")
         .unwrap()
         .unwrap()

@@ -4,14 +4,11 @@
 //! forced response of `analyses::torsional`), shard merge equal to the whole sweep bit for
 //! bit, and bad input exiting 1 with one clear message.
 
-use driveline::analyses::alignment;
 use driveline::analyses::alignment::Condition;
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::free_vibration;
-use driveline::analyses::torsional;
+use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration};
 use driveline::analyses::torsional::ModalModel;
-use driveline::reference::tmm_line;
-use driveline::reference::uuv;
+use driveline::analyses::{alignment, torsional};
+use driveline::reference::{tmm_line, uuv};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -194,10 +191,7 @@ fn align_reference_line_matches_the_library() {
 /// the same reactions; and equilibrium: the reactions carry the whole weight.
 #[test]
 fn align_uuv_quill_line_matches_the_reference_line() {
-    use driveline::analyses::alignment::Bearing;
-    use driveline::analyses::alignment::Coupling;
-    use driveline::analyses::alignment::CouplingKind;
-    use driveline::analyses::alignment::ShaftLine;
+    use driveline::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
     use driveline::fe::Material;
     let v = json(&["align", "uuv_shaft", "--json"]);
     let gap = uuv::STERN_HUB_X - uuv::DRIVE_HUB_X;

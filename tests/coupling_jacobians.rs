@@ -2,18 +2,14 @@
 //! against central finite differences of the residual, at generic perturbed, moving
 //! states (the method of `tests/jacobians.rs`).
 
-use driveline::assembly::JacobianRequest;
-use driveline::assembly::Workspace;
-use driveline::assembly::assemble;
+use driveline::assembly::{JacobianRequest, Workspace, assemble};
 use driveline::elements::bearing::ball_element::BallBearingElement;
 use driveline::elements::bearing::hertz_ball::BallBearing;
 use driveline::elements::coupling::MancusoParams;
-use driveline::elements::coupling::diaphragm::DiaphragmCoupling;
-use driveline::elements::coupling::diaphragm::DiaphragmPlate;
+use driveline::elements::coupling::diaphragm::{DiaphragmCoupling, DiaphragmPlate};
 use driveline::elements::coupling::disc::DiscCoupling;
 use driveline::elements::coupling::flexible::FlexibleCoupling;
-use driveline::elements::coupling::fluid::FluidCoupling;
-use driveline::elements::coupling::fluid::SpeedSource;
+use driveline::elements::coupling::fluid::{FluidCoupling, SpeedSource};
 use driveline::elements::coupling::gear::GearCoupling;
 use driveline::math::table::Table;
 use driveline::model::Coefficients;

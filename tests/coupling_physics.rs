@@ -5,36 +5,22 @@
 //! damped torsional mode and absent bending transfer, equivalent linearisation, and the
 //! flange equivalent.
 
-use driveline::analyses::signals::ImpulseOptions;
-use driveline::analyses::signals::impulse_natural_frequencies;
+use driveline::analyses::signals::{ImpulseOptions, impulse_natural_frequencies};
 use driveline::analyses::tmm;
-use driveline::analyses::tmm::Boundary;
-use driveline::analyses::tmm::C64;
-use driveline::analyses::tmm::Chain;
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::Motion;
-use driveline::analyses::tmm::Point;
-use driveline::analyses::tmm::ResponseOptions;
-use driveline::analyses::tmm::Spring;
-use driveline::elements::coupling::FlangeEquivalent;
-use driveline::elements::coupling::MancusoParams;
-use driveline::elements::coupling::diaphragm::DiaphragmCoupling;
-use driveline::elements::coupling::diaphragm::DiaphragmPlate;
+use driveline::analyses::tmm::{
+    Boundary, C64, Chain, FreeVibrationOptions, Motion, Point, ResponseOptions, Spring,
+};
+use driveline::elements::coupling::diaphragm::{DiaphragmCoupling, DiaphragmPlate};
 use driveline::elements::coupling::disc::DiscCoupling;
 use driveline::elements::coupling::flexible::FlexibleCoupling;
-use driveline::elements::coupling::fluid::FluidCoupling;
-use driveline::elements::coupling::fluid::SpeedSource;
+use driveline::elements::coupling::fluid::{FluidCoupling, SpeedSource};
 use driveline::elements::coupling::gear::GearCoupling;
-use driveline::elements::coupling::linearization::IterateOptions;
-use driveline::elements::coupling::linearization::equivalent_stiffness;
-use driveline::elements::coupling::linearization::iterate;
-use driveline::elements::coupling::mancuso_moments;
+use driveline::elements::coupling::linearization::{IterateOptions, equivalent_stiffness, iterate};
+use driveline::elements::coupling::{FlangeEquivalent, MancusoParams, mancuso_moments};
 use driveline::math::table::Table;
 use driveline::prelude::*;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::f64::consts::PI;
 
@@ -584,7 +570,7 @@ fn fluid_coupling_damped_mode_and_no_bending_transfer() {
     // the transfer-matrix points give the same undamped mode
     let fc = FluidCoupling::new("fc", "a", "r", flat(k), flat(c), SpeedSource::Input, 0.0);
     let mut chain = Chain::new(Motion::Torsional, Boundary::Free);
-    for pt in fc.tmm_torsion_points(j1, j2, 100.0) {
+    for pt in tmm::couplings::fluid_torsion_points(&fc, j1, j2, 100.0) {
         chain = chain.point(pt);
     }
     let fv = tmm::free_vibration(
@@ -675,7 +661,7 @@ fn flange_equivalent_keeps_mass_and_inertia() {
     );
     // in a chain: torsion of a shaft with the flange, the equivalent segment's stiffness
     let mat = driveline::fe::Material::steel();
-    let items = f.tmm_items(Motion::Torsional, &mat).unwrap();
+    let items = tmm::couplings::flange_items(&f, Motion::Torsional, &mat).unwrap();
     let mut chain = Chain::new(Motion::Torsional, Boundary::Fixed);
     chain.items = items;
     let chain = chain
@@ -700,7 +686,11 @@ fn couplings_as_transfer_matrix_points_and_equivalent_stiffness() {
         .bending(2e3, 0.0);
     let chain = Chain::new(Motion::Torsional, Boundary::Free)
         .point(Point::Inertia(j1))
-        .point(fc.elastic_core().tmm_point(Motion::Torsional, 0.0))
+        .point(tmm::couplings::elastic_core_point(
+            fc.elastic_core(),
+            Motion::Torsional,
+            0.0,
+        ))
         .point(Point::Inertia(j2))
         .end(Boundary::Free);
     let f = tmm::free_vibration(&chain, &FreeVibrationOptions::up_to(1000.0))
@@ -709,7 +699,7 @@ fn couplings_as_transfer_matrix_points_and_equivalent_stiffness() {
     assert!((f[0] / ((kt * (1.0 / j1 + 1.0 / j2)).sqrt() / (2.0 * PI)) - 1.0).abs() < 1e-10);
     // bending: a moment release with the lumped spring (Fig. 20)
     assert_eq!(
-        fc.elastic_core().tmm_point(Motion::Bending, 0.0),
+        tmm::couplings::elastic_core_point(fc.elastic_core(), Motion::Bending, 0.0),
         Point::Hinge(Some(Spring::new(2e3)))
     );
     // the gear coupling's backlash as an equivalent torsional stiffness: the dead-zone

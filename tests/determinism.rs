@@ -5,13 +5,10 @@
 use driveline::analyses::sweep;
 use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 /// Every number of a state, as bits.
 fn bits(s: &State) -> Vec<u64> {

@@ -1,22 +1,15 @@
 //! Failure diagnostics: each solver failure is provoked and its message must name the
 //! time, the iteration, the residual, the bodies or elements responsible and a hint.
 
-use driveline::elements::loads::SpeedTorque;
-use driveline::elements::loads::TorqueLaw;
+use driveline::elements::loads::{SpeedTorque, TorqueLaw};
 use driveline::math::table::Table;
 use driveline::prelude::*;
 use driveline::reference::GearPair;
 use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::settle::SettleOptions;
-use driveline::solvers::settle::SettleRule;
-use driveline::solvers::settle::run_to_steady_state;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::AdaptiveStep;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::settle::{SettleOptions, SettleRule, run_to_steady_state};
+use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
 use nalgebra::Vector3;
 
 fn has(msg: &str, parts: &[&str]) {

@@ -4,9 +4,7 @@
 
 use driveline::prelude::*;
 use driveline::reference::oscillator::BushingOscillator;
-use driveline::solvers::transient::AdaptiveStep;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
 use nalgebra::Vector3;
 
 const M: f64 = 100.0;

@@ -3,8 +3,7 @@
 
 use driveline::prelude::*;
 use driveline::reference::oscillator::BushingOscillator;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const M: f64 = 100.0;
 const K: f64 = 1e6;

@@ -3,8 +3,7 @@
 
 use driveline::math::rotation::orthonormality_error;
 use driveline::prelude::*;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Matrix3, Vector3};
 
 fn free_body(w0: [f64; 3]) -> Model {

@@ -4,10 +4,8 @@
 
 use driveline::math::rotation::orthonormality_error;
 use driveline::prelude::*;
-use driveline::solvers::sensors::Recorder;
-use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::sensors::{Recorder, SensorSpec};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::cell::Cell;
 
 const W: f64 = 3600.0 * std::f64::consts::PI / 30.0;

@@ -2,8 +2,7 @@
 //! connector (cubic hardening spring) against its closed-form equilibrium.
 
 use driveline::prelude::*;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
+use driveline::solvers::statics::{StaticOptions, solve_static};
 use nalgebra::{Isometry3, Matrix6, SMatrix, UnitQuaternion, Vector3, Vector6};
 
 fn skew(a: &Vector3<f64>) -> nalgebra::Matrix3<f64> {

@@ -8,14 +8,9 @@
 //! convergence) fails.
 
 use driveline::fe;
-use driveline::fe::BeamModel;
-use driveline::fe::DofMask;
-use driveline::fe::EigenMethod;
-use driveline::fe::EigenOptions;
-use driveline::fe::Material;
-use driveline::fe::Segment;
-use driveline::fe::ShaftLineSpec;
-use driveline::fe::ShearModel;
+use driveline::fe::{
+    BeamModel, DofMask, EigenMethod, EigenOptions, Material, Segment, ShaftLineSpec, ShearModel,
+};
 use std::f64::consts::PI;
 
 /// Straight solid beam along +x from 0 to `len`, `n` elements, with named points.

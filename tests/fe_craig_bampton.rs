@@ -3,21 +3,10 @@
 //! contains the exact static solution must reproduce it to round-off).
 
 use driveline::fe;
-use driveline::fe::Basis;
-use driveline::fe::BeamModel;
-use driveline::fe::Damping;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
-use driveline::fe::FeError;
-use driveline::fe::Material;
-use driveline::fe::ModeSelection;
-use driveline::fe::NodeRef;
-use driveline::fe::ReductionOptions;
-use driveline::fe::ReductionWarning;
-use driveline::fe::Section;
-use driveline::fe::Segment;
-use driveline::fe::ShaftLineSpec;
-use driveline::fe::ShearModel;
+use driveline::fe::{
+    Basis, BeamModel, Damping, DofMask, EigenOptions, FeError, Material, ModeSelection, NodeRef,
+    ReductionOptions, ReductionWarning, Section, Segment, ShaftLineSpec, ShearModel,
+};
 
 const SUPPORTS: [&str; 3] = ["S0", "S1", "S2"];
 

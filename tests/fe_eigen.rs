@@ -3,13 +3,9 @@
 //! eigenvalues of higher multiplicity than the block size.
 
 use driveline::fe;
-use driveline::fe::DofMask;
-use driveline::fe::EigenMethod;
-use driveline::fe::EigenOptions;
-use driveline::fe::Material;
-use driveline::fe::Segment;
-use driveline::fe::ShaftLineSpec;
-use driveline::fe::ShearModel;
+use driveline::fe::{
+    DofMask, EigenMethod, EigenOptions, Material, Segment, ShaftLineSpec, ShearModel,
+};
 use driveline::reference::shaft_line;
 
 fn shaft_20m() -> fe::FeSystem {
@@ -146,9 +142,7 @@ fn multiplicity_larger_than_the_block_is_recovered() {
 fn oblique_beam_with_reference_vector_matches_the_axis_aligned_one() {
     // a general section (Iy != Iz) along x, and the same beam rotated so that x -> a, with the
     // reference vector rotated likewise (z -> R z): identical physics, identical spectrum
-    use driveline::fe::BeamModel;
-    use driveline::fe::GeneralSection;
-    use driveline::fe::Section;
+    use driveline::fe::{BeamModel, GeneralSection, Section};
     use nalgebra::{Rotation3, Vector3};
     let sec = Section::general(GeneralSection {
         area: 0.02,

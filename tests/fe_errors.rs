@@ -1,16 +1,10 @@
 //! Bad input gives typed errors, never a panic.
 
 use driveline::fe;
-use driveline::fe::BeamModel;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
-use driveline::fe::FeError;
-use driveline::fe::GeneralSection;
-use driveline::fe::Material;
-use driveline::fe::Section;
-use driveline::fe::Segment;
-use driveline::fe::ShaftLineSpec;
-use driveline::fe::ShearModel;
+use driveline::fe::{
+    BeamModel, DofMask, EigenOptions, FeError, GeneralSection, Material, Section, Segment,
+    ShaftLineSpec, ShearModel,
+};
 
 fn simple() -> BeamModel {
     let mut m = BeamModel::new();

@@ -2,13 +2,8 @@
 //! split of a disk on a massless cantilever against its closed form.
 
 use driveline::fe;
-use driveline::fe::BeamModel;
-use driveline::fe::DofMask;
-use driveline::fe::Material;
-use driveline::fe::Section;
-use driveline::fe::ShearModel;
-use driveline::fe::WhirlDirection;
 use driveline::fe::sparse::Sparse;
+use driveline::fe::{BeamModel, DofMask, Material, Section, ShearModel, WhirlDirection};
 
 fn dense(a: &Sparse) -> Vec<Vec<f64>> {
     let mut d = vec![vec![0.0; a.ncols()]; a.nrows()];
@@ -218,8 +213,7 @@ fn gyroscopic_matrix_sign_skew_and_frame_invariance() {
 /// distributed beam G (the disk test checks the lumped one).
 #[test]
 fn spinning_simply_supported_rayleigh_beam() {
-    use driveline::fe::Segment;
-    use driveline::fe::ShaftLineSpec;
+    use driveline::fe::{Segment, ShaftLineSpec};
     let (len, d, omega) = (3.0, 0.5, 2000.0);
     let mut model = ShaftLineSpec {
         x_start: 0.0,

@@ -2,11 +2,8 @@
 //! native frequencies and reduction, and typed errors (file and line) on bad input.
 
 use driveline::fe;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
-use driveline::fe::FeError;
-use driveline::fe::matrix_market as mm;
 use driveline::fe::matrix_market::Symmetry;
+use driveline::fe::{DofMask, EigenOptions, FeError, matrix_market as mm};
 use driveline::reference::shaft_line;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

@@ -2,9 +2,7 @@
 //! reactions, Craig-Bampton with the paper's 90 modes and with the default cut-off.
 
 use driveline::fe;
-use driveline::fe::EigenOptions;
-use driveline::fe::ReductionWarning;
-use driveline::fe::WhirlDirection;
+use driveline::fe::{EigenOptions, ReductionWarning, WhirlDirection};
 use driveline::reference::shaft_line;
 use std::f64::consts::PI;
 

@@ -5,10 +5,8 @@ use driveline::fe;
 use driveline::prelude::*;
 use driveline::reference::shaft_line;
 use driveline::reference::spinning_line::spinning_shaft_line;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const W: f64 = 14.6608; // 140 rpm
 

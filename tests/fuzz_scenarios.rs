@@ -19,8 +19,7 @@
 //! `target/fuzz_findings/` (under `CARGO_TARGET_DIR`'s parent if set) to be added to
 //! `tests/fuzz_regressions/`, whose files are replayed by `regressions_do_not_panic`.
 
-use driveline::io::scenario::Scenario;
-use driveline::io::scenario::ScenarioError;
+use driveline::io::scenario::{Scenario, ScenarioError};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;

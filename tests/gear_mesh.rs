@@ -1,13 +1,10 @@
 //! Gear-mesh element: static transmission error, torsional frequency, locked-train torque
 //! split, backlash, helical forces.
 
-use driveline::elements::gear_mesh::GearMesh;
-use driveline::elements::gear_mesh::Helix;
+use driveline::elements::gear_mesh::{GearMesh, Helix};
 use driveline::prelude::*;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::cell::RefCell;
 
 const K_THETA: f64 = 3.96e8; // paper Table 1, first stage, N m/rad referred to the pinion

@@ -2,8 +2,7 @@
 
 use driveline::model::State;
 use driveline::reference::GearPair;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 #[test]
 fn gear_pair_settles_to_closed_form() {
@@ -35,8 +34,7 @@ fn gear_pair_settles_to_closed_form() {
 
 #[test]
 fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
-    use driveline::solvers::steady::SteadyOptions;
-    use driveline::solvers::steady::solve_steady;
+    use driveline::solvers::steady::{SteadyOptions, solve_steady};
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     // initial guess: the nominal speed pattern (ratio 4), not the answer
@@ -74,11 +72,8 @@ fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
 #[test]
 fn direct_steady_state_equals_settled_time_integration() {
     use driveline::solvers::sensors::SensorSpec;
-    use driveline::solvers::settle::SettleOptions;
-    use driveline::solvers::settle::SettleRule;
-    use driveline::solvers::settle::run_to_steady_state;
-    use driveline::solvers::steady::SteadyOptions;
-    use driveline::solvers::steady::solve_steady;
+    use driveline::solvers::settle::{SettleOptions, SettleRule, run_to_steady_state};
+    use driveline::solvers::steady::{SteadyOptions, solve_steady};
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     let el = |e: &str, q: &str| SensorSpec::Element {

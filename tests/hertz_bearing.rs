@@ -1,14 +1,10 @@
 //! Ball-bearing model: per-ball loads, kinematics, stiffness and static solutions, each
 //! against an independent value computed here.
 
-use driveline::elements::bearing::hertz_ball::Arrangement;
-use driveline::elements::bearing::hertz_ball::BallBearing;
-use driveline::elements::bearing::hertz_ball::BallBearingGeometry;
-use driveline::elements::bearing::hertz_ball::BearingError;
-use driveline::elements::bearing::hertz_ball::Iso5753Group;
-use driveline::elements::bearing::hertz_ball::Material;
-use driveline::elements::bearing::hertz_ball::StaticOptions;
-use driveline::elements::bearing::hertz_ball::iso5753_deep_groove_clearance;
+use driveline::elements::bearing::hertz_ball::{
+    Arrangement, BallBearing, BallBearingGeometry, BearingError, Iso5753Group, Material,
+    StaticOptions, iso5753_deep_groove_clearance,
+};
 use std::f64::consts::PI;
 
 fn geometry1(clearance: f64) -> BallBearingGeometry {

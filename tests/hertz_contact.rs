@@ -5,10 +5,9 @@
 //! integrals by quadrature and the ellipticity by plain bisection in kappa; and against the
 //! Hamrock & Brewe (1983) curve fits within their published accuracy.
 
-use driveline::elements::bearing::hertz_ball::BallBearing;
-use driveline::elements::bearing::hertz_ball::HertzContact;
-use driveline::elements::bearing::hertz_ball::complete_elliptic_integrals;
-use driveline::elements::bearing::hertz_ball::ellipticity_from_curvature_difference;
+use driveline::elements::bearing::hertz_ball::{
+    BallBearing, HertzContact, complete_elliptic_integrals, ellipticity_from_curvature_difference,
+};
 use std::f64::consts::PI;
 
 /// K(e), E(e) by the trapezoidal rule on [0, pi/2]: the integrands are smooth, even and

@@ -6,12 +6,9 @@
 //! pressure angle from tooth-thickness closure at the working pitch circles instead of the
 //! involute-function formula).
 
-use driveline::elements::iso6336::GearBlank;
-use driveline::elements::iso6336::GearPair;
-use driveline::elements::iso6336::IsoGearError;
-use driveline::elements::iso6336::Q_PRIME_COEFFICIENTS;
-use driveline::elements::iso6336::gear_blank_factor;
-use driveline::elements::iso6336::q_prime;
+use driveline::elements::iso6336::{
+    GearBlank, GearPair, IsoGearError, Q_PRIME_COEFFICIENTS, gear_blank_factor, q_prime,
+};
 use std::f64::consts::PI;
 
 /// ISO 6336-1:2006 Table 8, typed again from the standard for this test.

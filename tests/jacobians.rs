@@ -1,16 +1,10 @@
 //! Every built-in element's analytic Jacobian against central finite differences of its
 //! residual, at a generic (perturbed, moving, loaded) state.
 
-use driveline::assembly::JacobianRequest;
-use driveline::assembly::Workspace;
-use driveline::assembly::assemble;
+use driveline::assembly::{JacobianRequest, Workspace, assemble};
 use driveline::elements::beam::QuillShaft;
-use driveline::elements::gear_mesh::GearMesh;
-use driveline::elements::gear_mesh::Helix;
-use driveline::elements::gear_mesh::MeshHarmonic;
-use driveline::fe::Material;
-use driveline::fe::Section;
-use driveline::fe::ShearModel;
+use driveline::elements::gear_mesh::{GearMesh, Helix, MeshHarmonic};
+use driveline::fe::{Material, Section, ShearModel};
 use driveline::math::table::Table;
 use driveline::model::Coefficients;
 use driveline::model::retract::retract;

@@ -13,18 +13,10 @@
 
 use driveline::prelude::*;
 use driveline::reference::GearPair;
-use driveline::solvers::campbell::CampbellOptions;
-use driveline::solvers::campbell::ExcitationOrder;
-use driveline::solvers::campbell::campbell;
-use driveline::solvers::linearize::LinearError;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::MotionKind;
-use driveline::solvers::modal::Whirl;
-use driveline::solvers::modal::modes;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
+use driveline::solvers::linearize::{LinearError, LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalOptions, MotionKind, Whirl, modes};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use nalgebra::{Matrix6, Vector6};
 use std::f64::consts::PI;
 

@@ -9,13 +9,8 @@
 
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalMethod;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::MotionKind;
-use driveline::solvers::modal::modes;
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind, modes};
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::f64::consts::PI;
 

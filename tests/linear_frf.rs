@@ -6,19 +6,11 @@
 use driveline::elements::loads::LoadFrame;
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
-use driveline::solvers::frequency_response::FrfMethod;
-use driveline::solvers::frequency_response::FrfOptions;
-use driveline::solvers::frequency_response::HarmonicLoad;
-use driveline::solvers::frequency_response::Response;
-use driveline::solvers::frequency_response::frequency_response;
-use driveline::solvers::frequency_response::log_grid;
-use driveline::solvers::linearize::LinearError;
-use driveline::solvers::linearize::LinearModel;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::modes;
+use driveline::solvers::frequency_response::{
+    FrfMethod, FrfOptions, HarmonicLoad, Response, frequency_response, log_grid,
+};
+use driveline::solvers::linearize::{LinearError, LinearModel, LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalOptions, ModeKind, modes};
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 

@@ -13,20 +13,13 @@
 
 use driveline::prelude::*;
 use driveline::reference::GearPair;
-use driveline::solvers::frequency_response::FrfOptions;
-use driveline::solvers::frequency_response::HarmonicLoad;
-use driveline::solvers::frequency_response::Response;
-use driveline::solvers::frequency_response::frequency_response;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalMethod;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::modes;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::frequency_response::{
+    FrfOptions, HarmonicLoad, Response, frequency_response,
+};
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, modes};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Complex, DMatrix, DVector, Matrix3, Vector3};
 use std::cell::RefCell;
 use std::f64::consts::PI;

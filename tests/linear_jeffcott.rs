@@ -19,13 +19,8 @@
 //!    forward modes must be those whose frequency rises with speed.
 
 use driveline::prelude::*;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::MotionKind;
-use driveline::solvers::modal::Whirl;
-use driveline::solvers::modal::modes;
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalOptions, ModeKind, MotionKind, Whirl, modes};
 use nalgebra::{DMatrix, Isometry3, Matrix6, UnitQuaternion, Vector3};
 use std::f64::consts::PI;
 

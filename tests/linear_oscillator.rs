@@ -6,18 +6,11 @@
 //! `1 / (2 zeta sqrt(1 - zeta^2) k)`.
 
 use driveline::prelude::*;
-use driveline::solvers::frequency_response::FrfMethod;
-use driveline::solvers::frequency_response::FrfOptions;
-use driveline::solvers::frequency_response::HarmonicLoad;
-use driveline::solvers::frequency_response::Response;
-use driveline::solvers::frequency_response::frequency_response;
-use driveline::solvers::linearize::LinearError;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalMethod;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::modes;
+use driveline::solvers::frequency_response::{
+    FrfMethod, FrfOptions, HarmonicLoad, Response, frequency_response,
+};
+use driveline::solvers::linearize::{LinearError, LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, modes};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 

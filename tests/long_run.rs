@@ -8,12 +8,9 @@
 use driveline::model::Observer;
 use driveline::prelude::*;
 use driveline::reference::GearPair;
-use driveline::solvers::sensors::Recorder;
-use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::sensors::{Recorder, SensorSpec};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicIsize, Ordering};
 

@@ -9,23 +9,17 @@
 //! instead of 399.9999964 rad/s at abs_tol 1e-12). With fresh matrices the long run settles
 //! onto the shooting solution to 4e-12.
 
-use driveline::analyses::signals::fundamental_amplitude;
-use driveline::analyses::signals::peak_to_peak;
+use driveline::analyses::signals::{fundamental_amplitude, peak_to_peak};
 use driveline::elements::gear_mesh::MeshHarmonic;
 use driveline::error::SolveError;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use driveline::reference::GearPair;
-use driveline::solvers::periodic::Cycle;
-use driveline::solvers::periodic::PeriodicOptions;
-use driveline::solvers::periodic::PeriodicSolution;
-use driveline::solvers::periodic::periodic_steady_state;
-use driveline::solvers::sensors::Recorder;
-use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::periodic::{
+    Cycle, PeriodicOptions, PeriodicSolution, periodic_steady_state,
+};
+use driveline::solvers::sensors::{Recorder, SensorSpec};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::f64::consts::PI;
 
 const TEETH: u32 = 25;

@@ -15,10 +15,9 @@ use driveline::elements::loads::UserLoad;
 use driveline::error::SolveError;
 use driveline::model::connector::relative_twist;
 use driveline::prelude::*;
-use driveline::solvers::periodic::Cycle;
-use driveline::solvers::periodic::PeriodicOptions;
-use driveline::solvers::periodic::PeriodicSolution;
-use driveline::solvers::periodic::periodic_steady_state;
+use driveline::solvers::periodic::{
+    Cycle, PeriodicOptions, PeriodicSolution, periodic_steady_state,
+};
 use driveline::solvers::sensors::SensorSpec;
 use nalgebra::{Complex, DMatrix, DVector, Vector3};
 use std::f64::consts::PI;

@@ -20,21 +20,14 @@
 //! - Energy balance of the integrator: work of the loads = change of kinetic and elastic
 //!   energy + dissipation, to a tolerance derived from the step size.
 
-use driveline::assembly::JacobianRequest;
-use driveline::assembly::Workspace;
-use driveline::assembly::assemble;
+use driveline::assembly::{JacobianRequest, Workspace, assemble};
 use driveline::elements::beam::QuillShaft;
-use driveline::elements::gear_mesh::GearMesh;
-use driveline::elements::gear_mesh::Helix;
-use driveline::fe::Material;
-use driveline::fe::Section;
-use driveline::fe::ShearModel;
-use driveline::model::Coefficients;
-use driveline::model::ElementOutput;
+use driveline::elements::gear_mesh::{GearMesh, Helix};
+use driveline::fe::{Material, Section, ShearModel};
 use driveline::model::retract::retract;
+use driveline::model::{Coefficients, ElementOutput};
 use driveline::prelude::*;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 

@@ -2,14 +2,10 @@
 //! form while both ends spin.
 
 use driveline::elements::beam::QuillShaft;
-use driveline::fe::Material;
-use driveline::fe::Section;
-use driveline::fe::ShearModel;
+use driveline::fe::{Material, Section, ShearModel};
 use driveline::prelude::*;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const L: f64 = 2.0;
 const D: f64 = 0.2;

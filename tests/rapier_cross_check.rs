@@ -29,12 +29,9 @@
 
 use driveline::math::table::Table;
 use driveline::prelude::*;
-use driveline::solvers::sensors::Recorder;
-use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::sensors::{Recorder, SensorSpec};
+use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude as rp;
 

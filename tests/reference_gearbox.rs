@@ -4,10 +4,8 @@
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::gearbox;
-use driveline::reference::gearbox::ReferenceGearbox;
-use driveline::reference::gearbox::ShaftLineModes;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::reference::gearbox::{ReferenceGearbox, ShaftLineModes};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use std::path::Path;
 
 #[test]

@@ -5,17 +5,11 @@
 //! whirl in a time integration from the same state.
 
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::Whirl;
-use driveline::solvers::modal::modes;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::model::{Model, State};
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalOptions, Whirl, modes};
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::f64::consts::PI;
 
 #[test]

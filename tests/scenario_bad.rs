@@ -6,8 +6,7 @@
 mod corpus;
 
 use corpus::corpus;
-use driveline::io::scenario::Scenario;
-use driveline::io::scenario::ScenarioError;
+use driveline::io::scenario::{Scenario, ScenarioError};
 use std::path::Path;
 
 fn load_and_compile(p: &Path) -> Result<(), ScenarioError> {

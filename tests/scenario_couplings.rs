@@ -3,12 +3,10 @@
 //! the element types, and behave like the elements built directly (static stiffness
 //! against Hooke's law, the Hertz bearing against `BallBearing::solve_static`).
 
-use driveline::elements::bearing::hertz_ball::Arrangement;
-use driveline::elements::bearing::hertz_ball::BallBearing;
+use driveline::elements::bearing::hertz_ball::{Arrangement, BallBearing};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
+use driveline::solvers::statics::{StaticOptions, solve_static};
 use driveline::spec::*;
 
 const TOUR: &str = r#"<?xml version="1.0"?>

@@ -4,8 +4,7 @@
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::GearPair;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use std::path::Path;
 
 #[test]

@@ -3,8 +3,7 @@
 //! and the same shapes placed in a link through a scenario.
 
 use driveline::io::scenario::Scenario;
-use driveline::spec::mass_properties::MassProperties;
-use driveline::spec::mass_properties::read_mesh;
+use driveline::spec::mass_properties::{MassProperties, read_mesh};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 use std::path::Path;

@@ -3,10 +3,8 @@
 //! reproduces the paper's bushing values.
 
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::solvers::statics::StaticOptions;
-use driveline::solvers::statics::solve_static;
+use driveline::model::{Model, State};
+use driveline::solvers::statics::{StaticOptions, solve_static};
 use driveline::spec::build::coupling_coefficients;
 use driveline::spec::*;
 

@@ -3,11 +3,9 @@
 //! the same final speeds after 0.2 s of generalized-alpha integration.
 
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use driveline::reference::TorsionalChain;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 fn run(model: &Model, opts: TransientOptions, t_end: f64) -> Vec<f64> {
     let mut state = State::initial(model);

@@ -1,9 +1,7 @@
 //! Values with unit suffixes: conversions to SI, and messages for malformed numbers and
 //! wrong or unknown units; the writer's number format reads back bit for bit.
 
-use driveline::io::scenario::units::Dim;
-use driveline::io::scenario::units::fmt;
-use driveline::io::scenario::units::parse;
+use driveline::io::scenario::units::{Dim, fmt, parse};
 
 #[test]
 fn units_convert_and_errors_name_the_problem() {

@@ -10,19 +10,12 @@
 //!   of 10 mm slices, and with the scenario's own lumped TMM chain to round-off (the same
 //!   discrete model solved two independent ways).
 
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::free_vibration;
-use driveline::analyses::tmm::from_spec;
+use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration, from_spec};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::uuv;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalMethod;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeKind;
-use driveline::solvers::modal::MotionKind;
-use driveline::solvers::modal::modes;
+use driveline::solvers::linearize::{LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind, modes};
 
 fn scenario() -> Scenario {
     let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/uuv_shaft.urdf");

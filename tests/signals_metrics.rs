@@ -1,16 +1,9 @@
 //! Signal metrics on synthetic signals with known values.
 
-use driveline::analyses::signals::ImpulseOptions;
-use driveline::analyses::signals::PeakOptions;
-use driveline::analyses::signals::SignalError;
-use driveline::analyses::signals::Window;
-use driveline::analyses::signals::amplitude_spectrum;
-use driveline::analyses::signals::find_peaks;
-use driveline::analyses::signals::fundamental_amplitude;
-use driveline::analyses::signals::impulse_natural_frequencies;
-use driveline::analyses::signals::peak_to_peak;
-use driveline::analyses::signals::rms;
-use driveline::analyses::signals::single_bin_dft;
+use driveline::analyses::signals::{
+    ImpulseOptions, PeakOptions, SignalError, Window, amplitude_spectrum, find_peaks,
+    fundamental_amplitude, impulse_natural_frequencies, peak_to_peak, rms, single_bin_dft,
+};
 use std::f64::consts::PI;
 
 fn sampled(n: usize, dt: f64, f: impl Fn(f64) -> f64) -> Vec<f64> {

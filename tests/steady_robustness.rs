@@ -5,8 +5,7 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 
 #[test]
 fn steady_state_from_the_rest_equilibrium_converges() {

@@ -3,21 +3,16 @@
 //! mount layout read back from a scenario, and a short synthesis whose optimum is re-run
 //! from the written scenario file.
 
+use driveline::analyses::report::SteadyStateReport;
 use driveline::analyses::suspension::SuspensionDesign;
-use driveline::analyses::suspension_full::SuspensionFullError;
-use driveline::analyses::suspension_full::SuspensionStudy;
-use driveline::analyses::suspension_full::read_layout;
-use driveline::analyses::suspension_full::suspension_comparison;
-use driveline::analyses::suspension_full::with_design;
-use driveline::analyses::synthesis::Objective;
-use driveline::analyses::synthesis::SynthesisOptions;
-use driveline::analyses::synthesis::synthesize_reference;
-use driveline::io::report::SteadyStateReport;
+use driveline::analyses::suspension_full::{
+    SuspensionFullError, SuspensionStudy, read_layout, suspension_comparison, with_design,
+};
+use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::solve_steady;
+use driveline::solvers::steady::{SteadyOptions, solve_steady};
 
 #[test]
 fn layout_reads_back_the_reference_design() {

@@ -1,17 +1,10 @@
 //! Resilient suspension (seed 002 section 6): Table 3, eq. 1 vs the assembled 6x6, the
 //! decoupled limit, a single isolator in closed form, modes and damped modes.
 
-use driveline::analyses::suspension::DESIGN_BOUNDS;
-use driveline::analyses::suspension::Isolator;
-use driveline::analyses::suspension::REFERENCE_DAMPING_TIME;
-use driveline::analyses::suspension::RigidBodyInertia;
-use driveline::analyses::suspension::SuspensionDesign;
-use driveline::analyses::suspension::SuspensionError;
-use driveline::analyses::suspension::TABLE3_F_RX_HZ;
-use driveline::analyses::suspension::damped_modes;
-use driveline::analyses::suspension::stiffness_matrix;
-use driveline::analyses::suspension::table3_jxx;
-use driveline::analyses::suspension::undamped_modes;
+use driveline::analyses::suspension::{
+    DESIGN_BOUNDS, Isolator, REFERENCE_DAMPING_TIME, RigidBodyInertia, SuspensionDesign,
+    SuspensionError, TABLE3_F_RX_HZ, damped_modes, stiffness_matrix, table3_jxx, undamped_modes,
+};
 use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3, Vector6};
 use std::f64::consts::PI;
 

@@ -2,21 +2,10 @@
 //! Timoshenko beams, intermediate supports, geared branches (including a double root),
 //! damped forced response and statics.
 
-use driveline::analyses::tmm::BeamField;
-use driveline::analyses::tmm::Boundary;
-use driveline::analyses::tmm::Branch;
-use driveline::analyses::tmm::C64;
-use driveline::analyses::tmm::Chain;
-use driveline::analyses::tmm::Field;
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::Motion;
-use driveline::analyses::tmm::Point;
-use driveline::analyses::tmm::ResponseOptions;
-use driveline::analyses::tmm::Spring;
-use driveline::analyses::tmm::determinant;
-use driveline::analyses::tmm::forced_response;
-use driveline::analyses::tmm::free_vibration;
-use driveline::analyses::tmm::mode_shape;
+use driveline::analyses::tmm::{
+    BeamField, Boundary, Branch, C64, Chain, Field, FreeVibrationOptions, Motion, Point,
+    ResponseOptions, Spring, determinant, forced_response, free_vibration, mode_shape,
+};
 use std::f64::consts::PI;
 
 const E: f64 = 210e9;

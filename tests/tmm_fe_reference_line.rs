@@ -2,11 +2,9 @@
 //! reference shaft line's first 10 torsional and first 10 bending frequencies, and a
 //! stepped shaft with a disk.
 
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::free_vibration;
+use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration};
 use driveline::fe;
-use driveline::fe::DofMask;
-use driveline::fe::EigenOptions;
+use driveline::fe::{DofMask, EigenOptions};
 
 /// FE modes of the supported reference line (element length `h`) with only the DOFs in
 /// `keep` free at every node.

@@ -1,10 +1,8 @@
 //! The torsional chain (N = 10) at t = 2 s against the exact solution of its linear ODE.
 
-use driveline::model::ModelBuilder;
-use driveline::model::State;
+use driveline::model::{ModelBuilder, State};
 use driveline::reference::TorsionalChain;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 fn run(n: usize, h: f64) -> (f64, f64) {
     let chain = TorsionalChain::benchmark(n);

@@ -3,8 +3,7 @@
 //! (seed 001, conclusion 4).
 
 use driveline::analyses::sweep;
-use driveline::analyses::sweep::Shard;
-use driveline::analyses::sweep::SweepSpec;
+use driveline::analyses::sweep::{Shard, SweepSpec};
 use driveline::analyses::torsional::TimeDomainOptions;
 
 fn small_time_domain_spec() -> SweepSpec {

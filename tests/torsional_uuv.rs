@@ -3,14 +3,9 @@
 //! eigensolver, the closed-form forced response against the exact undamped TMM response
 //! and against time integration (RMS, PPV, FFA), and the impact test.
 
-use driveline::analyses::tmm;
-use driveline::analyses::tmm::C64;
-use driveline::analyses::tmm::ResponseOptions;
-use driveline::analyses::torsional;
-use driveline::analyses::torsional::Metrics;
-use driveline::analyses::torsional::ModalModel;
-use driveline::analyses::torsional::TimeDomainOptions;
-use driveline::analyses::torsional::TridiagonalPencil;
+use driveline::analyses::tmm::{C64, ResponseOptions};
+use driveline::analyses::torsional::{Metrics, ModalModel, TimeDomainOptions, TridiagonalPencil};
+use driveline::analyses::{tmm, torsional};
 use driveline::reference::uuv;
 use driveline::reference::uuv::TorsionalFe;
 use std::f64::consts::PI;

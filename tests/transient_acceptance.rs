@@ -6,11 +6,9 @@
 //! tolerance; with the correction-norm criterion it converges like the tolerance.
 
 use driveline::elements::gear_mesh::MeshHarmonic;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use driveline::reference::GearPair;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 /// Mean gear speed over the last 0.2 s of a 1 s run from rest.
 fn mean_speed(reuse: bool, tol: f64) -> f64 {

@@ -31,22 +31,12 @@
 //! ```
 
 use crate::analyses::tmm;
-use crate::analyses::tmm::Boundary;
-use crate::analyses::tmm::C64;
-use crate::analyses::tmm::Chain;
-use crate::analyses::tmm::Field;
-use crate::analyses::tmm::Motion;
-use crate::analyses::tmm::Point;
-use crate::analyses::tmm::Response;
-use crate::analyses::tmm::ResponseOptions;
-use crate::analyses::tmm::Spring;
-use crate::analyses::tmm::StationKind;
-use crate::analyses::tmm::TmmError;
-use crate::elements::coupling::FlangeEquivalent;
-use crate::elements::coupling::MancusoParams;
-use crate::elements::coupling::mancuso_moments;
-use crate::fe::Material;
-use crate::fe::Section;
+use crate::analyses::tmm::{
+    Boundary, C64, Chain, Field, Motion, Point, Response, ResponseOptions, Spring, StationKind,
+    TmmError,
+};
+use crate::elements::coupling::{FlangeEquivalent, MancusoParams, mancuso_moments};
+use crate::fe::{Material, Section};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -993,11 +983,9 @@ pub fn optimise_offsets(
 /// steel from the flange (-1 m) to the propeller (-110 m), the thrust bearing and B1..B10
 /// as rigid bearings, the propeller's weight (30 000 kg) at -110 m.
 pub fn reference_line() -> ShaftLine {
-    use crate::reference::shaft_line::BEARING_X;
-    use crate::reference::shaft_line::FLANGE_X;
-    use crate::reference::shaft_line::PROPELLER;
-    use crate::reference::shaft_line::PROPELLER_X;
-    use crate::reference::shaft_line::THRUST_BEARING_X;
+    use crate::reference::shaft_line::{
+        BEARING_X, FLANGE_X, PROPELLER, PROPELLER_X, THRUST_BEARING_X,
+    };
     let mut l = ShaftLine::new(FLANGE_X, Material::steel());
     l.segment(PROPELLER_X, 0.60, 0.25);
     l.bearings.push(Bearing::rigid("TB", THRUST_BEARING_X));

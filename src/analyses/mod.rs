@@ -3,6 +3,7 @@
 
 pub mod alignment;
 pub mod chock;
+pub mod report;
 pub mod signals;
 pub mod suspension;
 pub mod suspension_full;

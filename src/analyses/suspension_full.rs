@@ -36,23 +36,12 @@
 //! ```
 
 use crate::analyses::suspension;
-use crate::analyses::suspension::Isolator;
-use crate::analyses::suspension::RigidBodyInertia;
-use crate::analyses::suspension::SuspensionDesign;
-use crate::analyses::suspension::SuspensionError;
-use crate::model::Model;
-use crate::model::State;
-use crate::solvers::linearize::LinearError;
-use crate::solvers::linearize::LinearizeOptions;
-use crate::solvers::linearize::linearize;
-use crate::solvers::modal::ModalMethod;
-use crate::solvers::modal::ModalOptions;
-use crate::solvers::modal::modes;
-use crate::solvers::steady::SteadyOptions;
-use crate::solvers::steady::solve_steady;
-use crate::spec::ModelSpec;
-use crate::spec::MountDampingSpec;
-use crate::spec::MountSpec;
+use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError};
+use crate::model::{Model, State};
+use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
+use crate::solvers::modal::{ModalMethod, ModalOptions, modes};
+use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::spec::{ModelSpec, MountDampingSpec, MountSpec};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::Serialize;
 

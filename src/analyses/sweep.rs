@@ -19,10 +19,7 @@
 //! ```
 
 use crate::analyses::torsional;
-use crate::analyses::torsional::ForcedPoint;
-use crate::analyses::torsional::ModalModel;
-use crate::analyses::torsional::TimeDomainOptions;
-use crate::analyses::torsional::TorsionalError;
+use crate::analyses::torsional::{ForcedPoint, ModalModel, TimeDomainOptions, TorsionalError};
 use crate::reference::uuv;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};

@@ -25,25 +25,16 @@
 //! assert!(r.optimum.feasible);
 //! ```
 
-use crate::analyses::suspension::DESIGN_BOUNDS;
-use crate::analyses::suspension::DESIGN_VARIABLES;
-use crate::analyses::suspension::SuspensionDesign;
-use crate::analyses::suspension_full::AssemblyInertia;
-use crate::analyses::suspension_full::MountLayout;
-use crate::analyses::suspension_full::SuspensionFullError;
-use crate::analyses::suspension_full::SuspensionStudy;
-use crate::analyses::suspension_full::assembly_inertia;
-use crate::analyses::suspension_full::compare_solved;
-use crate::analyses::suspension_full::read_layout;
-use crate::analyses::suspension_full::with_design;
-use crate::io::report::SteadyStateReport;
+use crate::analyses::report::SteadyStateReport;
+use crate::analyses::suspension::{DESIGN_BOUNDS, DESIGN_VARIABLES, SuspensionDesign};
+use crate::analyses::suspension_full::{
+    AssemblyInertia, MountLayout, SuspensionFullError, SuspensionStudy, assembly_inertia,
+    compare_solved, read_layout, with_design,
+};
 use crate::model::State;
 use crate::reference::ReferenceGearbox;
-use crate::solvers::steady::SteadyOptions;
-use crate::solvers::steady::solve_steady;
-use crate::spec::GROUND;
-use crate::spec::JointSpec;
-use crate::spec::ModelSpec;
+use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::spec::{GROUND, JointSpec, ModelSpec};
 use serde::Serialize;
 use std::cell::RefCell;
 

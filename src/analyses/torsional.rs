@@ -19,13 +19,9 @@
 //! assert!((h.re * k - 1.0).abs() < 1e-9);
 //! ```
 
-use crate::analyses::signals;
-use crate::analyses::signals::ImpulseOptions;
-use crate::analyses::signals::SignalError;
-use crate::analyses::tmm;
-use crate::analyses::tmm::C64;
-use crate::analyses::tmm::FreeVibrationOptions;
-use crate::analyses::tmm::TmmError;
+use crate::analyses::signals::{ImpulseOptions, SignalError};
+use crate::analyses::tmm::{C64, FreeVibrationOptions, TmmError};
+use crate::analyses::{signals, tmm};
 use crate::reference::uuv;
 use crate::reference::uuv::TorsionalFe;
 use serde::{Deserialize, Serialize};

@@ -2,11 +2,7 @@
 //! residuals and the iteration matrix in the model's fixed sparsity pattern. Nothing here
 //! allocates after [`Workspace::new`].
 
-use crate::model::Coefficients;
-use crate::model::ElementContext;
-use crate::model::ElementOutput;
-use crate::model::Model;
-use crate::model::State;
+use crate::model::{Coefficients, ElementContext, ElementOutput, Model, State};
 
 /// Scratch space for element evaluation, sized once per model.
 #[derive(Debug, Clone)]

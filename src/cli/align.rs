@@ -13,13 +13,10 @@
 
 use super::tmm::chain_error;
 use super::{CliError, print_json};
-use driveline::analyses::alignment::AlignmentReport;
-use driveline::analyses::alignment::Condition;
-use driveline::analyses::alignment::PlaneSolution;
+use driveline::analyses::alignment::{AlignmentReport, Condition, PlaneSolution};
 use driveline::analyses::tmm::from_spec;
 use driveline::analyses::tmm::from_spec::SpecChainError;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use serde_json::json;
 use std::path::{Path, PathBuf};

@@ -6,12 +6,9 @@
 
 use super::modes::{linear_model, positive};
 use super::{CliError, print_json};
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::solvers::campbell::CampbellOptions;
-use driveline::solvers::campbell::ExcitationOrder;
-use driveline::solvers::campbell::campbell;
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
 use serde_json::json;
 use std::path::PathBuf;
 

@@ -7,15 +7,12 @@
 
 use super::transient::integrate;
 use super::{CliError, print_json};
-use driveline::analyses::suspension_full::SuspensionComparison;
-use driveline::analyses::suspension_full::SuspensionStudy;
-use driveline::analyses::suspension_full::assembly_inertia;
-use driveline::analyses::suspension_full::compare_solved;
-use driveline::analyses::suspension_full::read_layout;
-use driveline::io::report::SteadyStateReport;
+use driveline::analyses::report::SteadyStateReport;
+use driveline::analyses::suspension_full::{
+    SuspensionComparison, SuspensionStudy, assembly_inertia, compare_solved, read_layout,
+};
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{Model, State};
 use serde::Serialize;
 use serde_json::json;
 use std::path::PathBuf;
@@ -282,7 +279,7 @@ fn limits_text(
                 mark(v)
             );
         }
-        let verdict = |c: &driveline::io::report::CouplingReport| match c.within_limits {
+        let verdict = |c: &driveline::analyses::report::CouplingReport| match c.within_limits {
             Some(true) => "within limits",
             Some(false) => "OUTSIDE LIMITS",
             None => "no limits given",

@@ -10,14 +10,11 @@ use super::campbell::parse_range;
 use super::modes::linear_model;
 use super::{CliError, print_json};
 use driveline::elements::loads::LoadFrame;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::solvers::frequency_response::FrfOptions;
-use driveline::solvers::frequency_response::HarmonicLoad;
-use driveline::solvers::frequency_response::Response;
-use driveline::solvers::frequency_response::frequency_response;
-use driveline::solvers::frequency_response::linear_grid;
+use driveline::solvers::frequency_response::{
+    FrfOptions, HarmonicLoad, Response, frequency_response, linear_grid,
+};
 use serde_json::json;
 use std::path::PathBuf;
 

@@ -21,8 +21,7 @@ pub mod tmm;
 pub mod transient;
 
 use clap::{Parser, Subcommand};
-use driveline::io::scenario::BUILTIN;
-use driveline::io::scenario::ScenarioError;
+use driveline::io::scenario::{BUILTIN, ScenarioError};
 use std::process::ExitCode;
 
 const OVERVIEW: &str = "\

@@ -5,20 +5,13 @@
 //! the closed form and the coupled 6x6 (seed 002 section 6).
 
 use super::{CliError, print_json};
-use driveline::analyses::suspension_full::SuspensionStudy;
-use driveline::analyses::suspension_full::assembly_inertia;
-use driveline::analyses::suspension_full::compare_solved;
-use driveline::analyses::suspension_full::read_layout;
+use driveline::analyses::suspension_full::{
+    SuspensionStudy, assembly_inertia, compare_solved, read_layout,
+};
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::solvers::linearize::LinearModel;
-use driveline::solvers::linearize::LinearizeOptions;
-use driveline::solvers::linearize::linearize;
-use driveline::solvers::modal::ModalMethod;
-use driveline::solvers::modal::ModalOptions;
-use driveline::solvers::modal::ModeSet;
-use driveline::solvers::modal::modes;
+use driveline::model::{Model, State};
+use driveline::solvers::linearize::{LinearModel, LinearizeOptions, linearize};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeSet, modes};
 use serde_json::json;
 use std::path::PathBuf;
 

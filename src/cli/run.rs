@@ -5,9 +5,7 @@
 
 use super::{CliError, print_json};
 use driveline::io::scenario::Scenario;
-use driveline::model::ElementId;
-use driveline::model::Model;
-use driveline::model::State;
+use driveline::model::{ElementId, Model, State};
 use serde_json::{Map, Value, json};
 use std::path::PathBuf;
 

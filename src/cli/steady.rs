@@ -2,13 +2,10 @@
 //! rotating configuration) and its report.
 
 use super::{CliError, print_json};
-use driveline::io::report::SteadyStateReport;
+use driveline::analyses::report::SteadyStateReport;
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::State;
-use driveline::solvers::steady::SteadyOptions;
-use driveline::solvers::steady::SteadyReport;
-use driveline::solvers::steady::solve_steady;
+use driveline::model::{Model, State};
+use driveline::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
 use serde_json::json;
 
 /// Arguments of `steady`.

@@ -2,8 +2,7 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::Model;
-use driveline::spec::JointKind;
-use driveline::spec::ModelSpec;
+use driveline::spec::{JointKind, ModelSpec};
 use serde_json::{Value, json};
 
 /// Item counts by scenario kind (stable keys).

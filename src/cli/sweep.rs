@@ -23,20 +23,12 @@
 
 use super::{CliError, print_json};
 use driveline::analyses::sweep::Shard;
-use driveline::analyses::tmm::C64;
-use driveline::analyses::tmm::Item;
-use driveline::analyses::tmm::Point;
-use driveline::analyses::tmm::ResponseOptions;
-use driveline::analyses::tmm::forced_response;
-use driveline::analyses::tmm::from_spec;
 use driveline::analyses::tmm::from_spec::SpecChain;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
-use driveline::io::scenario::Scenario;
-use driveline::io::scenario::units;
+use driveline::analyses::tmm::{C64, Item, Point, ResponseOptions, forced_response, from_spec};
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::units::Dim;
-use driveline::spec::CouplingKindSpec;
-use driveline::spec::ModelSpec;
+use driveline::io::scenario::{Scenario, units};
+use driveline::spec::{CouplingKindSpec, ModelSpec};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};

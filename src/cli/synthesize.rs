@@ -9,12 +9,8 @@
 
 use super::{CliError, print_json};
 use driveline::analyses::suspension::DESIGN_VARIABLES;
-use driveline::analyses::synthesis::Objective;
-use driveline::analyses::synthesis::Synthesis;
-use driveline::analyses::synthesis::SynthesisOptions;
-use driveline::analyses::synthesis::SynthesisResult;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
+use driveline::analyses::synthesis::{Objective, Synthesis, SynthesisOptions, SynthesisResult};
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use serde_json::json;
 use std::path::{Path, PathBuf};

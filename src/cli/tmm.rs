@@ -11,15 +11,11 @@
 //! the element.
 
 use super::{CliError, print_json};
-use driveline::analyses::tmm::FreeVibration;
-use driveline::analyses::tmm::FreeVibrationOptions;
-use driveline::analyses::tmm::Motion;
-use driveline::analyses::tmm::free_vibration;
-use driveline::analyses::tmm::from_spec;
-use driveline::analyses::tmm::from_spec::SpecChain;
-use driveline::analyses::tmm::from_spec::SpecChainError;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
+use driveline::analyses::tmm::from_spec::{SpecChain, SpecChainError};
+use driveline::analyses::tmm::{
+    FreeVibration, FreeVibrationOptions, Motion, free_vibration, from_spec,
+};
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use serde_json::json;
 use std::path::PathBuf;

@@ -1,21 +1,14 @@
 //! Time integration to a settled, averaged steady state, shared by `run` and `compare`.
 
 use super::CliError;
+use driveline::analyses::report::SteadyStateReport;
 use driveline::io::atomic::write_atomic;
-use driveline::io::plot::Chart;
-use driveline::io::plot::Series;
-use driveline::io::report::SteadyStateReport;
+use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::model::Model;
-use driveline::model::Observer;
-use driveline::model::State;
-use driveline::solvers::sensors::Recorder;
-use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::settle::SettleMonitor;
-use driveline::solvers::settle::SettleOptions;
-use driveline::solvers::transient::GeneralizedAlpha;
-use driveline::solvers::transient::TransientOptions;
-use driveline::solvers::transient::TransientStats;
+use driveline::model::{Model, Observer, State};
+use driveline::solvers::sensors::{Recorder, SensorSpec};
+use driveline::solvers::settle::{SettleMonitor, SettleOptions};
+use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions, TransientStats};
 use driveline::spec::OutputSpec;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::Path;

@@ -14,10 +14,7 @@
 //! [`QuillShaft::end_mass`]); the paper does the same.
 
 use super::bushing::Bushing;
-use crate::fe::Material;
-use crate::fe::Section;
-use crate::fe::ShearModel;
-use crate::fe::beam_local_stiffness;
+use crate::fe::{Material, Section, ShearModel, beam_local_stiffness};
 use crate::math::Real;
 use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};

@@ -16,9 +16,8 @@
 //! increment in A's frame). Hence Newton's third law about any point and a symmetric
 //! stiffness for conservative bushings.
 
-use crate::math::Quat;
-use crate::math::Real;
 use crate::math::table::Table;
+use crate::math::{Quat, Real};
 use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};

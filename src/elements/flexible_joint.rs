@@ -3,8 +3,7 @@
 
 use super::torsional_spring::twist_gradient;
 use crate::elements::loads::TorqueLaw;
-use crate::math::Quat;
-use crate::math::Real;
+use crate::math::{Quat, Real};
 use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
 use nalgebra::Vector3;

@@ -3,15 +3,8 @@
 
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Connectivity;
-use crate::model::Element;
-use crate::model::ElementContext;
-use crate::model::ElementOutput;
-use crate::model::MarkerState;
-use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output};
 use nalgebra::Vector3;
 use std::sync::Arc;
 

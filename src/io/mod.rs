@@ -2,5 +2,4 @@
 
 pub mod atomic;
 pub mod plot;
-pub mod report;
 pub mod scenario;

@@ -16,8 +16,7 @@
 //! ```
 
 use crate::model::Element;
-use crate::model::connector::AutoDiff;
-use crate::model::connector::Connector;
+use crate::model::connector::{AutoDiff, Connector};
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 
 /// A rigid body: mass, centre of mass, inertia, initial pose and twist.

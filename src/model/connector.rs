@@ -26,9 +26,7 @@
 //! ```
 
 use super::{Connectivity, Element, ElementContext, ElementOutput, Output};
-use crate::math::Dual;
-use crate::math::Quat;
-use crate::math::Real;
+use crate::math::{Dual, Quat, Real};
 use nalgebra::{Matrix3, Vector3};
 
 /// Most markers a connector may use.

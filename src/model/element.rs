@@ -18,10 +18,7 @@
 //! `B = dPhi/dq` and perturbations of a rigid node's pose are `(dx, dtheta)` with
 //! `R -> exp(dtheta^) R` (spatial, left).
 
-use crate::model::ElementLayout;
-use crate::model::Model;
-use crate::model::NodeId;
-use crate::model::State;
+use crate::model::{ElementLayout, Model, NodeId, State};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 /// What an element attaches to, by name; resolved once when the model compiles.

@@ -1,9 +1,8 @@
 //! Configuration updates and error weights shared by the solvers.
 
 use crate::math::rotation::rotate_left;
-use crate::model::Model;
-use crate::model::State;
 use crate::model::nodes::NodeKind;
+use crate::model::{Model, State};
 use nalgebra::Vector3;
 
 /// `q = q_ref o exp(dq)` for every node: rigid translations add, rotations compose on the

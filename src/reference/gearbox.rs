@@ -13,8 +13,7 @@
 //! radial damping scaled by the stiffness ratio; the shaft line has 2 % modal damping on its
 //! fixed-interface modes.
 
-use crate::analyses::suspension::REFERENCE_DAMPING_TIME;
-use crate::analyses::suspension::SuspensionDesign;
+use crate::analyses::suspension::{REFERENCE_DAMPING_TIME, SuspensionDesign};
 use crate::error::Error;
 use crate::model::Model;
 use crate::reference::shaft_line;

@@ -9,14 +9,9 @@ pub mod tmm_line;
 pub mod uuv;
 
 use crate::elements::constraint::revolute::RevoluteJoint;
-use crate::elements::loads::ConstantLoad;
-use crate::elements::loads::LoadFrame;
-use crate::elements::loads::SpeedTorque;
-use crate::elements::loads::TorqueLaw;
+use crate::elements::loads::{ConstantLoad, LoadFrame, SpeedTorque, TorqueLaw};
 use crate::elements::torsional_spring::TorsionalSpring;
-use crate::model::Marker;
-use crate::model::ModelBuilder;
-use crate::model::RigidBody;
+use crate::model::{Marker, ModelBuilder, RigidBody};
 
 /// Parameters of the torsional chain benchmark (issue "core engine").
 #[derive(Clone, Copy, Debug, PartialEq)]

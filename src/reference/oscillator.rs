@@ -2,9 +2,7 @@
 //! for tests of the integrator (accuracy, order, adaptive steps).
 
 use crate::elements::bushing::Bushing;
-use crate::model::Marker;
-use crate::model::ModelBuilder;
-use crate::model::RigidBody;
+use crate::model::{Marker, ModelBuilder, RigidBody};
 
 /// A body `mass` on the bushing `spring` (markers `anchor` on ground, `attach` on the
 /// body) with axial stiffness `stiffness` and damping ratio `zeta` along x; the other

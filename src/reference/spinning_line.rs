@@ -2,17 +2,12 @@
 //! gravity: the flexible body of the reference gearbox without the gearbox, for tests and
 //! benchmarks of the superelement in the multibody system.
 
-use crate::elements::constraint::speed::SpeedConstraint;
-use crate::elements::constraint::speed::SpeedProfile;
-use crate::elements::flexible_joint::CoordinateSupport;
-use crate::elements::flexible_joint::FlexibleJoint;
+use crate::elements::constraint::speed::{SpeedConstraint, SpeedProfile};
+use crate::elements::flexible_joint::{CoordinateSupport, FlexibleJoint};
 use crate::elements::superelement::Superelement;
 use crate::error::Error;
 use crate::fe;
-use crate::model::Marker;
-use crate::model::Model;
-use crate::model::ModelBuilder;
-use crate::model::RigidBody;
+use crate::model::{Marker, Model, ModelBuilder, RigidBody};
 use crate::reference::shaft_line;
 
 /// The 109 m reference line of `reference-gearbox.md`, free-free, reduced with `options` on

@@ -4,13 +4,8 @@
 //! as a lumped mass with polar and diametral inertia.
 
 use crate::analyses::tmm::{Boundary, Chain, Field, Motion, Point, TmmError};
-use crate::fe::Material;
-use crate::fe::Section;
-use crate::reference::shaft_line::BEARING_X;
-use crate::reference::shaft_line::FLANGE_X;
-use crate::reference::shaft_line::PROPELLER;
-use crate::reference::shaft_line::PROPELLER_X;
-use crate::reference::shaft_line::THRUST_BEARING_X;
+use crate::fe::{Material, Section};
+use crate::reference::shaft_line::{BEARING_X, FLANGE_X, PROPELLER, PROPELLER_X, THRUST_BEARING_X};
 
 fn section() -> Result<Section, TmmError> {
     Ok(Section::hollow_circle(0.60, 0.25)?)

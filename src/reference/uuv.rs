@@ -13,12 +13,7 @@
 //! assert_eq!(chain.motion, driveline::analyses::tmm::Motion::Torsional);
 //! ```
 
-use crate::analyses::tmm::Boundary;
-use crate::analyses::tmm::C64;
-use crate::analyses::tmm::Chain;
-use crate::analyses::tmm::Field;
-use crate::analyses::tmm::Point;
-use crate::analyses::tmm::Spring;
+use crate::analyses::tmm::{Boundary, C64, Chain, Field, Point, Spring};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 

@@ -49,17 +49,9 @@
 //! assert!(json.contains("\"1x pinion\""));
 //! ```
 
-use crate::model::Model;
-use crate::model::State;
-use crate::solvers::linearize::LinearError;
-use crate::solvers::linearize::LinearizeOptions;
-use crate::solvers::linearize::linearize;
-use crate::solvers::modal::ModalOptions;
-use crate::solvers::modal::ModeSet;
-use crate::solvers::modal::MotionKind;
-use crate::solvers::modal::Whirl;
-use crate::solvers::modal::mat_vec;
-use crate::solvers::modal::modes;
+use crate::model::{Model, State};
+use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
+use crate::solvers::modal::{ModalOptions, ModeSet, MotionKind, Whirl, mat_vec, modes};
 use faer::Mat;
 use nalgebra::Complex;
 use rayon::prelude::*;

@@ -2,11 +2,7 @@
 //! step-size hint from the stiffest of them ("mesh M1_UR: stiffness 3.96e8 N m/rad on
 //! body 1RG_UR dof rx with h = 1e-3 s is under-resolved; try h <= 2.1e-5 s").
 
-use crate::model::Coefficients;
-use crate::model::ElementId;
-use crate::model::ElementOutput;
-use crate::model::Model;
-use crate::model::State;
+use crate::model::{Coefficients, ElementId, ElementOutput, Model, State};
 
 /// Indices of the elements (bodies excluded) whose equations include global unknown `u`.
 pub(crate) fn elements_on(model: &Model, u: usize) -> Vec<usize> {

@@ -46,8 +46,7 @@
 use crate::elements::loads::LoadFrame;
 use crate::model::Model;
 use crate::model::retract::retract;
-use crate::solvers::linearize::LinearError;
-use crate::solvers::linearize::LinearModel;
+use crate::solvers::linearize::{LinearError, LinearModel};
 use crate::solvers::modal::complex_serde;
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};

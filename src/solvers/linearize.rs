@@ -60,15 +60,9 @@
 
 use crate::error::SolveError;
 use crate::math::sparse::SparsePattern;
-use crate::model::Coefficients;
-use crate::model::ElementId;
-use crate::model::ElementOutput;
-use crate::model::Model;
-use crate::model::State;
 use crate::model::nodes::NodeKind;
-use crate::solvers::steady::SteadyOptions;
-use crate::solvers::steady::SteadyReport;
-use crate::solvers::steady::solve_steady;
+use crate::model::{Coefficients, ElementId, ElementOutput, Model, State};
+use crate::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
 use faer::Mat;
 use nalgebra::{Matrix3, Vector3};
 

@@ -50,8 +50,7 @@
 //! ```
 
 use crate::math::rotation::orthogonal_unit;
-use crate::solvers::linearize::LinearError;
-use crate::solvers::linearize::LinearModel;
+use crate::solvers::linearize::{LinearError, LinearModel};
 use faer::{Mat, Side};
 use nalgebra::{Complex, Matrix3, Vector3};
 use serde::{Deserialize, Serialize};

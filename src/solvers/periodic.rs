@@ -99,16 +99,12 @@
 
 use crate::error::SolveError;
 use crate::math::rotation::orthogonal_unit;
-use crate::model::Model;
-use crate::model::State;
 use crate::model::nodes::NodeKind;
 use crate::model::retract::retract;
-use crate::solvers::sensors::Recorder;
-use crate::solvers::sensors::SensorSpec;
-use crate::solvers::steady::SteadyOptions;
-use crate::solvers::steady::solve_steady;
-use crate::solvers::transient::GeneralizedAlpha;
-use crate::solvers::transient::TransientOptions;
+use crate::model::{Model, State};
+use crate::solvers::sensors::{Recorder, SensorSpec};
+use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Complex, DMatrix, DVector, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use std::f64::consts::PI;

@@ -1,12 +1,7 @@
 //! Sensors observe a running solve; a [`Recorder`] samples them into time histories.
 
-use crate::model::ElementId;
-use crate::model::MarkerId;
-use crate::model::Model;
-use crate::model::NodeId;
-use crate::model::Observer;
-use crate::model::State;
 use crate::model::connector::relative_twist_f64;
+use crate::model::{ElementId, MarkerId, Model, NodeId, Observer, State};
 use nalgebra::Vector3;
 
 /// What a sensor measures.

@@ -5,15 +5,9 @@
 //! window and stops the run.
 
 use crate::error::SolveError;
-use crate::model::Model;
-use crate::model::Observer;
-use crate::model::State;
-use crate::solvers::sensors::Recorder;
-use crate::solvers::sensors::SensorError;
-use crate::solvers::sensors::SensorSpec;
-use crate::solvers::transient::GeneralizedAlpha;
-use crate::solvers::transient::TransientOptions;
-use crate::solvers::transient::TransientStats;
+use crate::model::{Model, Observer, State};
+use crate::solvers::sensors::{Recorder, SensorError, SensorSpec};
+use crate::solvers::transient::{GeneralizedAlpha, TransientOptions, TransientStats};
 
 /// When the run counts as settled.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,17 +1,11 @@
 //! Static equilibrium: Newton on `F(q) = 0`, `phi(q) = 0` with velocities and accelerations
 //! held at their current values (zero for a system at rest).
 
-use crate::assembly::JacobianRequest;
-use crate::assembly::Workspace;
-use crate::assembly::assemble;
-use crate::error::Contributor;
-use crate::error::SolveError;
-use crate::math::sparse::LuFailure;
-use crate::math::sparse::SparseLu;
-use crate::model::Coefficients;
-use crate::model::Model;
-use crate::model::State;
+use crate::assembly::{JacobianRequest, Workspace, assemble};
+use crate::error::{Contributor, SolveError};
+use crate::math::sparse::{LuFailure, SparseLu};
 use crate::model::retract::retract;
+use crate::model::{Coefficients, Model, State};
 
 /// Options of the static solver.
 #[derive(Clone, Copy, Debug, PartialEq)]

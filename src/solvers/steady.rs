@@ -15,21 +15,13 @@
 //! with speed-dependent loads such as the propeller law fixes `s`). Newton uses the same
 //! element Jacobians as the integrator, `J = K + C dv/dq`, started from the initial state.
 
-use crate::assembly::JacobianRequest;
-use crate::assembly::Workspace;
-use crate::assembly::assemble;
-use crate::error::Contributor;
-use crate::error::SolveError;
+use crate::assembly::{JacobianRequest, Workspace, assemble};
+use crate::error::{Contributor, SolveError};
 use crate::math::rotation::skew;
-use crate::math::sparse::LuFailure;
-use crate::math::sparse::SparseLu;
-use crate::math::sparse::SparsePattern;
-use crate::model::Coefficients;
-use crate::model::Model;
-use crate::model::State;
+use crate::math::sparse::{LuFailure, SparseLu, SparsePattern};
 use crate::model::nodes::NodeKind;
-use crate::model::retract::retract;
-use crate::model::retract::retract_scaled;
+use crate::model::retract::{retract, retract_scaled};
+use crate::model::{Coefficients, Model, State};
 use nalgebra::Vector3;
 
 /// Options of the direct steady-state solver.

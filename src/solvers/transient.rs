@@ -17,18 +17,11 @@
 //! With the spatial angular velocity and spin-invariant element rows, a train spinning
 //! about fixed axes keeps a valid factorisation for thousands of steps.
 
-use crate::assembly::JacobianRequest;
-use crate::assembly::Workspace;
-use crate::assembly::assemble;
-use crate::error::Contributor;
-use crate::error::SolveError;
-use crate::math::sparse::LuFailure;
-use crate::math::sparse::SparseLu;
-use crate::model::Coefficients;
-use crate::model::Model;
-use crate::model::State;
-use crate::model::retract::retract;
-use crate::model::retract::retract_scaled;
+use crate::assembly::{JacobianRequest, Workspace, assemble};
+use crate::error::{Contributor, SolveError};
+use crate::math::sparse::{LuFailure, SparseLu};
+use crate::model::retract::{retract, retract_scaled};
+use crate::model::{Coefficients, Model, State};
 
 /// Adaptive step-size control on the local error of the positions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -730,5 +723,17 @@ impl<'m> GeneralizedAlpha<'m> {
             }
         }
         Ok(self.stats)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::TransientOptions;
+    use crate::spec::AnalysisSpec;
+
+    #[test]
+    fn scenario_defaults_are_the_integrators() {
+        let (a, t) = (AnalysisSpec::default(), TransientOptions::default());
+        assert_eq!((a.step, a.rho_inf), (t.step, t.rho_inf));
     }
 }

@@ -3,8 +3,13 @@
 use super::AxisSpec;
 use serde::{Deserialize, Serialize};
 
-/// Analysis settings. Defaults are those of
-/// [`TransientOptions`](crate::solvers::TransientOptions).
+/// Default time step of the analysis settings (s); the same as the integrator's own default
+/// (`solvers::transient`, tested there).
+pub const DEFAULT_STEP: f64 = 1e-4;
+/// Default spectral radius at infinite frequency of the analysis settings.
+pub const DEFAULT_RHO_INF: f64 = 0.9;
+
+/// Analysis settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AnalysisSpec {
@@ -33,10 +38,9 @@ pub struct AnalysisSpec {
 
 impl Default for AnalysisSpec {
     fn default() -> Self {
-        let d = crate::solvers::TransientOptions::default();
         Self {
-            step: d.step,
-            rho_inf: d.rho_inf,
+            step: DEFAULT_STEP,
+            rho_inf: DEFAULT_RHO_INF,
             end_time: 1.0,
             output_interval: 0.0,
             settle_window: None,

@@ -36,16 +36,12 @@
 use super::validate::{Names, R, invalid, nonneg, pos, table};
 use super::*;
 use crate::elements::bearing::ball_element::BallBearingElement;
-use crate::elements::bearing::hertz_ball::Arrangement;
-use crate::elements::bearing::hertz_ball::BallBearing;
-use crate::elements::bearing::hertz_ball::BallBearingGeometry;
+use crate::elements::bearing::hertz_ball::{Arrangement, BallBearing, BallBearingGeometry};
 use crate::elements::coupling::MancusoParams;
-use crate::elements::coupling::diaphragm::DiaphragmCoupling;
-use crate::elements::coupling::diaphragm::DiaphragmPlate;
+use crate::elements::coupling::diaphragm::{DiaphragmCoupling, DiaphragmPlate};
 use crate::elements::coupling::disc::DiscCoupling;
 use crate::elements::coupling::flexible::FlexibleCoupling;
-use crate::elements::coupling::fluid::FluidCoupling;
-use crate::elements::coupling::fluid::SpeedSource;
+use crate::elements::coupling::fluid::{FluidCoupling, SpeedSource};
 use crate::elements::coupling::gear::GearCoupling;
 use crate::model::ModelBuilder;
 

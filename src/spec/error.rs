@@ -1,8 +1,7 @@
 //! Errors and warnings of a [`ModelSpec`](super::ModelSpec), each naming the item so a
 //! scenario loader can point at the file and line that defined it.
 
-use crate::error::CompileError;
-use crate::error::SolveError;
+use crate::error::{CompileError, SolveError};
 
 /// A spec that cannot be turned into a model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

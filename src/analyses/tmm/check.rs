@@ -7,12 +7,9 @@
 
 use super::{BeamField, Boundary, Chain, Field, Item, Motion, Point, TmmError};
 use crate::fe;
-use crate::fe::GeneralSection;
-use crate::fe::Material;
-use crate::fe::Section;
-use crate::fe::ShearModel;
 use crate::fe::sparse::Sparse;
 use crate::fe::system::Triplets;
+use crate::fe::{GeneralSection, Material, Section, ShearModel};
 
 /// A DOF reference: global index and factor (geared branches scale the junction DOF).
 type Dof = (usize, f64);

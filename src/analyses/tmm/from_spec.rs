@@ -631,8 +631,7 @@ pub fn alignment_line(
     spec: &ModelSpec,
     name: &str,
 ) -> Result<crate::analyses::alignment::ShaftLine, SpecChainError> {
-    use crate::analyses::alignment::Bearing;
-    use crate::analyses::alignment::ShaftLine;
+    use crate::analyses::alignment::{Bearing, ShaftLine};
     let v = line_view(spec, name)?;
     let iso = v.flex.origin.isometry();
     let gx = |s: f64| (iso * nalgebra::Point3::new(s, 0.0, 0.0)).x;
@@ -714,10 +713,7 @@ impl QuillLine {
 ///   beams) is lumped at the link: the total weight is the scenario's;
 /// - gravity is the scenario's magnitude, or [`STANDARD_GRAVITY`] when it has none.
 pub fn quill_alignment_line(spec: &ModelSpec) -> Result<QuillLine, SpecChainError> {
-    use crate::analyses::alignment::Bearing;
-    use crate::analyses::alignment::Coupling;
-    use crate::analyses::alignment::CouplingKind;
-    use crate::analyses::alignment::ShaftLine;
+    use crate::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
     let c = torsional_chain(spec)?;
     let first_q = spec.quill_shafts.first().ok_or_else(|| {
         SpecChainError::NotAChain("the scenario has no quill shafts to make a line of".into())

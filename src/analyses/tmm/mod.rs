@@ -44,6 +44,7 @@
 //! ```
 
 mod check;
+pub mod couplings;
 pub mod from_spec;
 pub mod matrices;
 mod propagate;
@@ -51,8 +52,7 @@ mod search;
 
 pub use search::{FreeVibration, FreeVibrationOptions, RootCheck, TmmMode, free_vibration};
 
-use crate::fe::Material;
-use crate::fe::Section;
+use crate::fe::{Material, Section};
 use serde::{Deserialize, Serialize};
 
 /// Complex scalar of the frequency-domain analyses.

@@ -24,13 +24,10 @@
 //! ```
 
 use super::hertz_ball::{BallBearing, BearingLoads};
-use crate::elements::coupling::apply;
-use crate::elements::coupling::deflection;
+use crate::elements::coupling::{apply, deflection};
 use crate::math::Real;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::Vector3;
 use std::cell::RefCell;
 

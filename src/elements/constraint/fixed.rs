@@ -3,9 +3,7 @@
 use super::{coincident_points, perpendicular_axes};
 use crate::math::Real;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 
 /// Fixed joint between markers whose frames coincide initially.
 #[derive(Clone, Debug)]

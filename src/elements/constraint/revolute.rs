@@ -3,9 +3,7 @@
 use super::{coincident_points, perpendicular_axes};
 use crate::math::Real;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 
 /// Revolute joint about marker A's x axis; B spins freely about its own x axis.
 #[derive(Clone, Debug)]

@@ -6,10 +6,7 @@ use crate::elements::torsional_spring::twist_gradient;
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
-use crate::model::connector::relative_twist;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
 use nalgebra::Vector3;
 
 /// A spin speed as a function of time.

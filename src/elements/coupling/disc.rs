@@ -17,9 +17,7 @@ use super::{KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 
 /// Disc coupling between markers `a` and `b` (A's x axis along the shaft).
 #[derive(Clone, Debug)]

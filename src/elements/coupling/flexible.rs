@@ -19,9 +19,7 @@ use super::{Deflection, KC, TWIST_MEMORY, apply, commit_twist, deflection, init_
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::Vector3;
 
 /// The axial law of a coupling.
@@ -125,36 +123,6 @@ impl ElasticCore {
             self.bending.force(def.tilt.z, def.tilt_rate.z),
         );
         (f, ft, self.torsion.force(def.twist, def.twist_rate))
-    }
-
-    /// The transfer-matrix point of the core in a chain of `motion` at spin `speed`
-    /// (rad/s, for a speed table): an in-line spring-damper in axial and torsional
-    /// chains, a moment release with the bending spring in bending (the radial
-    /// flexibility, a shear hinge, is not represented: the point is rigid in shear). A
-    /// tabulated axial law enters with its slope at zero deflection; use
-    /// [`super::linearization`] for an amplitude-dependent equivalent.
-    pub fn tmm_point(
-        &self,
-        motion: crate::analyses::tmm::Motion,
-        speed: f64,
-    ) -> crate::analyses::tmm::Point {
-        use crate::analyses::tmm::Motion;
-        use crate::analyses::tmm::Point;
-        use crate::analyses::tmm::Spring;
-        match motion {
-            Motion::Axial => {
-                let (k, c) = match &self.axial {
-                    AxialLaw::Linear(kc) => (kc.k, kc.c),
-                    AxialLaw::Table { force, damping } => (force.slope(0.0), *damping),
-                    AxialLaw::SpeedTable { stiffness, damping } => {
-                        (stiffness.eval(speed.abs()), *damping)
-                    }
-                };
-                Point::Series(Spring::damped(k, c))
-            }
-            Motion::Torsional => Point::Series(Spring::damped(self.torsion.k, self.torsion.c)),
-            Motion::Bending => Point::Hinge(Some(Spring::damped(self.bending.k, self.bending.c))),
-        }
     }
 
     pub(crate) fn outputs(&self, k: &Kinematics<'_, f64>) -> Vec<Output> {

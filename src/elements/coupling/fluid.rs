@@ -17,19 +17,15 @@
 //! let k = Table::new(vec![0.0, 100.0], vec![2e4, 5e4]).unwrap();   // N m/rad vs rad/s
 //! let c = Table::new(vec![0.0, 100.0], vec![40.0, 25.0]).unwrap(); // N m s/rad vs rad/s
 //! let f = FluidCoupling::new("fluid", "impeller", "runner", k, c, SpeedSource::Input, 0.0);
-//! let pts = f.tmm_torsion_points(0.8, 1.1, 50.0);
+//! let pts = driveline::analyses::tmm::couplings::fluid_torsion_points(&f, 0.8, 1.1, 50.0);
 //! assert_eq!(pts.len(), 3);
 //! ```
 
 use super::{TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
-use crate::analyses::tmm::Point;
-use crate::analyses::tmm::Spring;
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::Vector3;
 
 /// The speed that selects the coefficients.
@@ -83,35 +79,6 @@ impl FluidCoupling {
             self.stiffness.eval(speed.abs()),
             self.damping.eval(speed.abs()),
         )
-    }
-
-    /// Torsional transfer-matrix points at the operating speed: impeller inertia, the
-    /// complex spring-damper, runner inertia (seed 000: "lumped inertias connected by a
-    /// lumped spring and a lumped damper in parallel").
-    pub fn tmm_torsion_points(
-        &self,
-        impeller_inertia: f64,
-        runner_inertia: f64,
-        speed: f64,
-    ) -> Vec<Point> {
-        let (k, c) = self.coefficients(speed);
-        vec![
-            Point::Inertia(impeller_inertia),
-            Point::Series(Spring::damped(k, c)),
-            Point::Inertia(runner_inertia),
-        ]
-    }
-
-    /// Bending (or axial, without the inertias) transfer-matrix points: the two masses
-    /// and no transmission between them.
-    pub fn tmm_bending_points(impeller: (f64, f64), runner: (f64, f64)) -> Vec<Point> {
-        vec![
-            Point::Mass(impeller.0),
-            Point::Inertia(impeller.1),
-            Point::Separation,
-            Point::Mass(runner.0),
-            Point::Inertia(runner.1),
-        ]
     }
 
     fn torque<T: Real>(&self, k: &Kinematics<'_, T>) -> (super::Deflection<T>, T, T) {

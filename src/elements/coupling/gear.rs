@@ -38,9 +38,7 @@ use super::{
 };
 use crate::math::Real;
 use crate::model::Output;
-use crate::model::connector::Connector;
-use crate::model::connector::ConnectorOut;
-use crate::model::connector::Kinematics;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 use nalgebra::Vector3;
 
 /// Axial lock-up and sliding parameters.
@@ -155,15 +153,9 @@ impl GearCoupling {
             a.f0 + a.mu * torque.abs() / (a.radius * a.pressure_angle.cos())
         })
     }
-    /// The lumped bending spring as the transfer-matrix point of a moment release.
-    pub fn tmm_bending_point(&self) -> crate::analyses::tmm::Point {
-        use crate::analyses::tmm::Point;
-        use crate::analyses::tmm::Spring;
-        if self.bending.k > 0.0 || self.bending.c > 0.0 {
-            Point::Hinge(Some(Spring::damped(self.bending.k, self.bending.c)))
-        } else {
-            Point::Hinge(None)
-        }
+    /// The lumped bending spring of the moment release (`k` N m/rad, `c` N m s/rad).
+    pub fn bending_spring(&self) -> KC {
+        self.bending
     }
 
     /// Equivalent torsional stiffness (N m/rad) at a twist amplitude `amplitude` (rad),

@@ -313,39 +313,4 @@ impl FlangeEquivalent {
                 + 0.5 * lost_mass * (0.5 * flange_length).powi(2) / 12.0,
         })
     }
-
-    /// The transfer-matrix items of the flange in a chain of `motion` (equivalent field
-    /// between the two lumped halves), for `material`.
-    pub fn tmm_items(
-        &self,
-        motion: crate::analyses::tmm::Motion,
-        material: &crate::fe::Material,
-    ) -> Result<Vec<crate::analyses::tmm::Item>, crate::fe::FeError> {
-        use crate::analyses::tmm::Field;
-        use crate::analyses::tmm::Item;
-        use crate::analyses::tmm::Motion;
-        use crate::analyses::tmm::Point;
-        let sec = crate::fe::Section::solid_circle(self.diameter)?;
-        let (field, ends) = match motion {
-            Motion::Axial => (
-                Field::rod(self.length, &sec, material),
-                vec![Point::Mass(self.end_mass)],
-            ),
-            Motion::Torsional => (
-                Field::shaft(self.length, &sec, material),
-                vec![Point::Inertia(self.end_polar_inertia)],
-            ),
-            Motion::Bending => (
-                Field::timoshenko(self.length, &sec, material)?,
-                vec![
-                    Point::Mass(self.end_mass),
-                    Point::Inertia(self.end_diametral_inertia),
-                ],
-            ),
-        };
-        let mut items: Vec<Item> = ends.iter().map(|p| Item::Point(*p)).collect();
-        items.push(Item::Field(field));
-        items.extend(ends.iter().map(|p| Item::Point(*p)));
-        Ok(items)
-    }
 }

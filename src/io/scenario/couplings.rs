@@ -11,9 +11,7 @@ use super::read::Reader;
 use super::units::Dim;
 use super::write::X;
 use super::xml::El;
-use crate::elements::bearing::hertz_ball::Arrangement;
-use crate::elements::bearing::hertz_ball::BallBearingGeometry;
-use crate::elements::bearing::hertz_ball::Material;
+use crate::elements::bearing::hertz_ball::{Arrangement, BallBearingGeometry, Material};
 use crate::elements::coupling::diaphragm::DiaphragmPlate;
 use crate::spec::*;
 

@@ -34,12 +34,9 @@ mod xml;
 pub use builtin::BUILTIN;
 
 use crate::error::CompileError;
-use crate::model::Model;
-use crate::model::ModelBuilder;
-use crate::spec::AssetRoot;
-use crate::spec::ModelSpec;
-use crate::spec::SpecError;
+use crate::model::{Model, ModelBuilder};
 use crate::spec::build::owner;
+use crate::spec::{AssetRoot, ModelSpec, SpecError};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 

@@ -4,10 +4,7 @@
 use super::units::Dim;
 use super::xml::{Cx, El};
 use super::{Loc, Scenario, ScenarioError, ScenarioWarning, SourceMap};
-use crate::spec::AssetRoot;
-use crate::spec::GROUND;
-use crate::spec::ModelSpec;
-use crate::spec::Pose;
+use crate::spec::{AssetRoot, GROUND, ModelSpec, Pose};
 use std::collections::HashMap;
 
 /// Top-level elements: URDF's, then the extensions.

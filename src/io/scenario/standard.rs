@@ -7,18 +7,10 @@ use super::ScenarioError;
 use super::read::{Reader, origin};
 use super::units::Dim;
 use super::xml::El;
-use crate::spec::BodySpec;
-use crate::spec::GROUND;
-use crate::spec::GeometrySpec;
-use crate::spec::InertiaSpec;
-use crate::spec::InertialSpec;
-use crate::spec::JointKind;
-use crate::spec::JointSpec;
-use crate::spec::MassSpec;
-use crate::spec::MaterialSpec;
-use crate::spec::Pose;
-use crate::spec::ShapeSpec;
-use crate::spec::VisualSpec;
+use crate::spec::{
+    BodySpec, GROUND, GeometrySpec, InertiaSpec, InertialSpec, JointKind, JointSpec, MassSpec,
+    MaterialSpec, Pose, ShapeSpec, VisualSpec,
+};
 use std::collections::HashMap;
 
 type R<T> = Result<T, ScenarioError>;

@@ -3,12 +3,9 @@
 //! command-line contract (`steady_state.speeds_rad_s`, `bearings[]`, `meshes[]`,
 //! `couplings[]`, `case`, `isolators[]`).
 
-use crate::model::ElementId;
-use crate::model::Model;
-use crate::model::State;
 use crate::model::nodes::NodeInit;
-use crate::spec::CouplingJointSpec;
-use crate::spec::ModelSpec;
+use crate::model::{ElementId, Model, State};
+use crate::spec::{CouplingJointSpec, ModelSpec};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
