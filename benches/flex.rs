@@ -93,7 +93,7 @@ fn shaftline_3s(c: &mut Criterion) {
     g.bench_function("shaftline_3s", |b| {
         b.iter(|| {
             let mut s = State::initial(&model);
-            let mut ga = GeneralizedAlpha::new(&model, opts).expect("integrator");
+            let mut ga = GeneralizedAlpha::new(&model, &model.params(), opts).expect("integrator");
             ga.initialize(&mut s).expect("initial accelerations");
             black_box(ga.run(&mut s, 3.0, &mut ()).expect("run").steps)
         })

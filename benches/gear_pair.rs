@@ -14,9 +14,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::elements::gear_mesh::MeshHarmonic;
 use driveline::model::{Model, State};
 use driveline::reference::GearPair;
-use driveline::solvers::periodic::{Cycle, PeriodicOptions, periodic_steady_state};
+use driveline::solvers::periodic::{Cycle, PeriodicOptions};
 use driveline::solvers::sensors::SensorSpec;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
@@ -63,7 +63,7 @@ fn bench(c: &mut Criterion) {
                 rho_inf: 0.9,
                 ..Default::default()
             };
-            let mut ga = GeneralizedAlpha::new(&model, opts).expect("options");
+            let mut ga = GeneralizedAlpha::new(&model, &model.params(), opts).expect("options");
             ga.initialize(&mut state).expect("initial state");
             ga.run(&mut state, 2.0, &mut ()).expect("run");
             black_box(state.v[9])
@@ -72,21 +72,24 @@ fn bench(c: &mut Criterion) {
     g.bench_function("steady_direct", |b| {
         b.iter(|| {
             let mut state = nominal(&model);
-            solve_steady(&model, &mut state, SteadyOptions::default()).expect("steady");
+            SteadyOptions::default()
+                .solve(&model, &model.params(), &mut state)
+                .expect("steady");
             black_box(state.v[9])
         })
     });
     g.bench_function("periodic", |b| {
         b.iter(|| {
             let mut state = nominal(&varying);
-            let sol = periodic_steady_state(
-                &varying,
-                &mut state,
-                &Cycle::mesh("pinion", 25),
-                &channels,
-                PeriodicOptions::default(),
-            )
-            .expect("periodic");
+            let sol = PeriodicOptions::default()
+                .solve(
+                    &varying,
+                    &varying.params(),
+                    &mut state,
+                    &Cycle::mesh("pinion", 25),
+                    &channels,
+                )
+                .expect("periodic");
             black_box(sol.channels[0].peak_to_peak)
         })
     });

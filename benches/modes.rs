@@ -19,10 +19,10 @@ use criterion::{
 use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
 use driveline::model::{Model, State};
 use driveline::reference::{GearPair, ReferenceGearbox};
-use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalOptions, modes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::ModalOptions;
+use driveline::solvers::steady::SteadyOptions;
 use std::f64::consts::PI;
 use std::hint::black_box;
 
@@ -36,8 +36,10 @@ fn bench_modes(
 ) {
     g.bench_function(name, |b| {
         b.iter(|| {
-            let lin = linearize(model, base, &LinearizeOptions::default()).expect("linearise");
-            black_box(modes(&lin, opts).expect("modes").modes.len())
+            let lin = LinearizeOptions::default()
+                .linearize(model, &model.params(), base)
+                .expect("linearise");
+            black_box(opts.modes(&lin).expect("modes").modes.len())
         })
     });
 }
@@ -51,7 +53,14 @@ fn bench_campbell(
     opts: &CampbellOptions,
 ) {
     g.bench_function(name, |b| {
-        b.iter(|| black_box(campbell(model, base, opts).expect("campbell").tracks.len()))
+        b.iter(|| {
+            black_box(
+                opts.run(model, &model.params(), base)
+                    .expect("campbell")
+                    .tracks
+                    .len(),
+            )
+        })
     });
 }
 
@@ -64,7 +73,9 @@ fn gear_pair_steady() -> (Model, State) {
     let mut s = State::initial(&model);
     s.v[3] = 200.0;
     s.v[9] = -50.0;
-    solve_steady(&model, &mut s, SteadyOptions::default()).expect("steady state");
+    SteadyOptions::default()
+        .solve(&model, &model.params(), &mut s)
+        .expect("steady state");
     (model, s)
 }
 
@@ -85,7 +96,9 @@ fn bench(c: &mut Criterion) {
         .build()
         .expect("reference compiles");
     let mut s = State::initial(&hard);
-    solve_steady(&hard, &mut s, SteadyOptions::default()).expect("reference steady state");
+    SteadyOptions::default()
+        .solve(&hard, &hard.params(), &mut s)
+        .expect("reference steady state");
     let below = ModalOptions {
         max_frequency_hz: Some(500.0),
         ..ModalOptions::default()

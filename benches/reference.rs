@@ -14,7 +14,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use driveline::io::scenario::Scenario;
 use driveline::model::{Model, State};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::hint::black_box;
 
@@ -26,7 +26,9 @@ fn reference(name: &str) -> (Scenario, Model) {
 
 fn steady(model: &Model) -> State {
     let mut s = State::initial(model);
-    solve_steady(model, &mut s, SteadyOptions::default()).expect("steady state");
+    SteadyOptions::default()
+        .solve(model, &model.params(), &mut s)
+        .expect("steady state");
     s
 }
 
@@ -55,7 +57,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("run_hard_3s", |b| {
         b.iter(|| {
             let mut s = base.clone();
-            let mut ga = GeneralizedAlpha::new(&model, opts).expect("integrator");
+            let mut ga = GeneralizedAlpha::new(&model, &model.params(), opts).expect("integrator");
             ga.initialize(&mut s).expect("initial accelerations");
             black_box(ga.run(&mut s, base.t + 3.0, &mut ()).expect("run").steps)
         })

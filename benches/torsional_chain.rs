@@ -18,7 +18,7 @@ fn run(n: usize) -> f64 {
         rho_inf: 0.9,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&model, opts).expect("options");
+    let mut ga = GeneralizedAlpha::new(&model, &model.params(), opts).expect("options");
     ga.initialize(&mut state).expect("initial state");
     ga.run(&mut state, 2.0, &mut ()).expect("run");
     state.v[state.v.len() - 3]

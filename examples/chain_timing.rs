@@ -9,7 +9,8 @@ fn main() {
     let t0 = std::time::Instant::now();
     let model = TorsionalChain::benchmark(n).builder().compile().unwrap();
     let mut state = State::initial(&model);
-    let mut ga = GeneralizedAlpha::new(&model, TransientOptions::default()).unwrap();
+    let mut ga =
+        GeneralizedAlpha::new(&model, &model.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut state).unwrap();
     let t1 = std::time::Instant::now();
     let st = ga.run(&mut state, 2.0, &mut ()).unwrap();

@@ -9,20 +9,23 @@ fn main() {
     let g = ReferenceGearbox::hard();
     let m = g.build().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let t0 = std::time::Instant::now();
     let mut k = 0;
-    let mut obs = |m: &driveline::model::Model, st: &State| {
+    let mut obs = |m: &driveline::model::Model, _: &driveline::model::Params, st: &State| {
         k += 1;
         if k % 10000 == 0 {
             println!(
                 "t {:.3} 2RG {:.6} M1_UR {:.1} TB {:.1} gB1 {:.1}",
                 st.t,
                 st.node_velocity(m, m.node_id("2RG").unwrap())[3],
-                m.element_output("M1_UR", "moment_nm", st).unwrap(),
-                m.element_output("TB", "force_z_n", st).unwrap(),
-                m.element_output("gB1", "force_magnitude_n", st).unwrap()
+                m.element_output(&m.params(), "M1_UR", "moment_nm", st)
+                    .unwrap(),
+                m.element_output(&m.params(), "TB", "force_z_n", st)
+                    .unwrap(),
+                m.element_output(&m.params(), "gB1", "force_magnitude_n", st)
+                    .unwrap()
             );
         }
         true

@@ -1,6 +1,6 @@
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 fn main() {
     for g in [ReferenceGearbox::hard(), ReferenceGearbox::resilient()] {
         let t0 = std::time::Instant::now();
@@ -13,7 +13,7 @@ fn main() {
         };
         let t1 = std::time::Instant::now();
         let mut s = State::initial(&m);
-        let r = solve_steady(&m, &mut s, SteadyOptions::default());
+        let r = SteadyOptions::default().solve(&m, &m.params(), &mut s);
         let t2 = std::time::Instant::now();
         println!(
             "{:?}: build {:?} steady {:?} -> {:?}",
@@ -23,7 +23,7 @@ fn main() {
             r
         );
         println!("dof {} mult {}", m.n_dof(), m.n_multipliers());
-        let o = |e: &str, q: &str| m.element_output(e, q, &s).unwrap_or(f64::NAN);
+        let o = |e: &str, q: &str| m.element_output(&m.params(), e, q, &s).unwrap_or(f64::NAN);
         println!(
             "2RG speed {:.6}",
             s.node_velocity(&m, m.node_id("2RG").unwrap())[3]

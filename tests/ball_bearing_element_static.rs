@@ -6,7 +6,7 @@
 use driveline::elements::bearing::ball_element::BallBearingElement;
 use driveline::elements::bearing::hertz_ball::{BallBearing, StaticOptions as BearingStatic};
 use driveline::prelude::*;
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use nalgebra::Vector3;
 
 /// Shaft on bearing `n` with its spin held by a soft torsional spring, loaded at the
@@ -50,14 +50,11 @@ fn engine(n: usize, load: [f64; 5], spin: f64, start: [f64; 5]) -> [f64; 5] {
     s.rigid[node.config_offset].position = Vector3::new(start[0], start[1], start[2]);
     s.rigid[node.config_offset].orientation =
         nalgebra::UnitQuaternion::from_scaled_axis(Vector3::new(0.0, -start[4], start[3]));
-    solve_static(
-        &m,
-        &mut s,
-        StaticOptions {
-            max_iterations: 200,
-            abs_tol: 1e-15,
-        },
-    )
+    StaticOptions {
+        max_iterations: 200,
+        abs_tol: 1e-15,
+    }
+    .solve(&m, &m.params(), &mut s)
     .unwrap();
     let p = s.rigid[node.config_offset].position;
     let bx = s.rigid[node.config_offset].orientation * Vector3::x();

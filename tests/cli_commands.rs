@@ -133,7 +133,8 @@ fn run_reports_final_state_as_json_and_writes_csv_atomically() {
         .compile()
         .unwrap();
     let mut st = driveline::model::State::initial(&model);
-    let mut ga = GeneralizedAlpha::new(&model, TransientOptions::default()).unwrap();
+    let mut ga =
+        GeneralizedAlpha::new(&model, &model.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut st).unwrap();
     ga.run(&mut st, 0.2, &mut ()).unwrap();
     let id = model.node_id("disk10").unwrap();

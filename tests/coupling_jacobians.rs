@@ -191,7 +191,7 @@ fn perturbed_state(model: &Model, scale: f64, shift: &[f64]) -> State {
 fn residual(model: &Model, s: &State, ws: &mut Workspace) -> Vec<f64> {
     let mut f = vec![0.0; model.n_dof()];
     let mut p = vec![0.0; model.n_multipliers()];
-    assemble(model, s, ws, &mut f, &mut p, None);
+    assemble(model, &model.params(), s, ws, &mut f, &mut p, None);
     f
 }
 
@@ -203,6 +203,7 @@ fn dense(model: &Model, s: &State, c: Coefficients) -> Vec<Vec<f64>> {
     let mut p = vec![0.0; model.n_multipliers()];
     assemble(
         model,
+        &model.params(),
         s,
         &mut ws,
         &mut f,
@@ -307,8 +308,12 @@ fn couplings_match_finite_differences() {
     let m = coupling_model(None);
     let s = perturbed_state(&m, 0.02, &[]);
     // the two gear couplings must be in the intended friction states
-    let slide = m.element_output("gear_sliding", "sliding", &s).unwrap();
-    let lock = m.element_output("gear_locked", "sliding", &s).unwrap();
+    let slide = m
+        .element_output(&m.params(), "gear_sliding", "sliding", &s)
+        .unwrap();
+    let lock = m
+        .element_output(&m.params(), "gear_locked", "sliding", &s)
+        .unwrap();
     assert_eq!((slide, lock), (1.0, 0.0));
     // one element at a time, so a failure names it
     for name in COUPLINGS {
@@ -327,7 +332,9 @@ fn ball_bearings_match_finite_differences() {
     shift[8] = -35e-6;
     let s = perturbed_state(&m, 4e-6, &shift);
     for name in ["bb1", "bb3"] {
-        let n = m.element_output(name, "loaded_balls", &s).unwrap();
+        let n = m
+            .element_output(&m.params(), name, "loaded_balls", &s)
+            .unwrap();
         eprintln!("{name}: {n} balls loaded");
         assert!(n >= 3.0, "{name} must carry load on several balls");
     }

@@ -18,8 +18,9 @@ use driveline::elements::coupling::gear::GearCoupling;
 use driveline::elements::coupling::linearization::{IterateOptions, equivalent_stiffness, iterate};
 use driveline::elements::coupling::{FlangeEquivalent, MancusoParams, mancuso_moments};
 use driveline::math::table::Table;
+use driveline::model::Params;
 use driveline::prelude::*;
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::f64::consts::PI;
@@ -44,7 +45,9 @@ fn hub_on_ground<C: Connector>(
     b.add_connector(ConstantLoad::torque("t", "hub", torque, LoadFrame::Global));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    solve_static(&m, &mut s, StaticOptions::default()).unwrap();
+    StaticOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     (m, s)
 }
 
@@ -88,7 +91,7 @@ fn flexible_coupling_static_stiffness() {
         );
         assert!((got / want - 1.0).abs() < 1e-3, "{got} vs {want}");
     }
-    let twist = m.element_output("c", "twist_rad", &s).unwrap();
+    let twist = m.element_output(&m.params(), "c", "twist_rad", &s).unwrap();
     assert!((twist / (t[0] / kt) - 1.0).abs() < 1e-6);
 }
 
@@ -126,6 +129,7 @@ fn flexible_coupling_torsional_mode_between_spinning_disks() {
     let h = 2e-5;
     let mut ga = GeneralizedAlpha::new(
         &m,
+        &m.params(),
         TransientOptions {
             step: h,
             rho_inf: 1.0,
@@ -135,8 +139,11 @@ fn flexible_coupling_torsional_mode_between_spinning_disks() {
     .unwrap();
     ga.initialize(&mut s).unwrap();
     let mut twist = Vec::new();
-    let mut obs = |mm: &Model, st: &State| {
-        twist.push(mm.element_output("c", "twist_rad", st).unwrap());
+    let mut obs = |mm: &Model, _: &Params, st: &State| {
+        twist.push(
+            mm.element_output(&mm.params(), "c", "twist_rad", st)
+                .unwrap(),
+        );
         true
     };
     ga.run(&mut s, 0.2, &mut obs).unwrap();
@@ -203,10 +210,14 @@ fn mancuso_moments_fig24() {
         * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), phi);
     let off = m.nodes()[m.node_id("hub").unwrap().0].config_offset;
     s.rigid[off].orientation = q;
-    let torque = m.element_output("gc", "torque_nm", &s).unwrap();
+    let torque = m
+        .element_output(&m.params(), "gc", "torque_nm", &s)
+        .unwrap();
     let (my_out, mz_out) = (
-        m.element_output("gc", "bending_moment_y_nm", &s).unwrap(),
-        m.element_output("gc", "bending_moment_z_nm", &s).unwrap(),
+        m.element_output(&m.params(), "gc", "bending_moment_y_nm", &s)
+            .unwrap(),
+        m.element_output(&m.params(), "gc", "bending_moment_z_nm", &s)
+            .unwrap(),
     );
     // tilt of B's axis: e_x x (cos psi, sin psi, 0) = (0, 0, sin psi) (a tilt about z)
     let sp = psi.sin();
@@ -269,7 +280,9 @@ fn gear_coupling_moment_release_and_backlash() {
     let mut s = State::initial(&m);
     let off = m.nodes()[m.node_id("hub").unwrap().0].config_offset;
     s.rigid[off].orientation = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.6 * b_total);
-    solve_static(&m, &mut s, StaticOptions::default()).unwrap();
+    StaticOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let (_, q) = pose(&m, &s, "hub");
     let (roll, _, _) = q.euler_angles();
     // twist = b/2 + T/k outside the backlash (smoothing 1e-6 rad: its error ~eps^2/phi)
@@ -285,7 +298,9 @@ fn gear_coupling_moment_release_and_backlash() {
     let mut s = State::initial(&m);
     let off = m.nodes()[m.node_id("hub").unwrap().0].config_offset;
     s.rigid[off].orientation = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.3 * b_total);
-    let t_gap = m.element_output("gc", "torque_nm", &s).unwrap();
+    let t_gap = m
+        .element_output(&m.params(), "gc", "torque_nm", &s)
+        .unwrap();
     eprintln!("torque inside the gap {t_gap:.2e} N m");
     // smoothed dead zone at phi = 0.3 b: kt eps^2 / (2 (h - phi)) ~ 1e6 * 1e-12 / 1.6e-3
     assert!(t_gap.abs() < 1e-3, "{t_gap}");
@@ -320,6 +335,7 @@ fn gear_coupling_axial_lock_up_and_sliding() {
         let mut s = State::initial(&m);
         let mut ga = GeneralizedAlpha::new(
             &m,
+            &m.params(),
             TransientOptions {
                 step: 1e-5,
                 rho_inf: 0.8,
@@ -329,7 +345,7 @@ fn gear_coupling_axial_lock_up_and_sliding() {
         .unwrap();
         ga.initialize(&mut s).unwrap();
         let mut xmax: f64 = 0.0;
-        let mut obs = |mm: &Model, st: &State| {
+        let mut obs = |mm: &Model, _: &Params, st: &State| {
             xmax = xmax.max(pose(mm, st, "hub").0.x);
             true
         };
@@ -524,6 +540,7 @@ fn fluid_coupling_damped_mode_and_no_bending_transfer() {
     let h = 1e-5;
     let mut ga = GeneralizedAlpha::new(
         &m,
+        &m.params(),
         TransientOptions {
             step: h,
             rho_inf: 1.0,
@@ -533,8 +550,12 @@ fn fluid_coupling_damped_mode_and_no_bending_transfer() {
     .unwrap();
     ga.initialize(&mut s).unwrap();
     let mut hist = Vec::new();
-    let mut obs = |mm: &Model, st: &State| {
-        hist.push((st.t, mm.element_output("fc", "twist_rad", st).unwrap()));
+    let mut obs = |mm: &Model, _: &Params, st: &State| {
+        hist.push((
+            st.t,
+            mm.element_output(&mm.params(), "fc", "twist_rad", st)
+                .unwrap(),
+        ));
         true
     };
     ga.run(&mut s, 0.05, &mut obs).unwrap();
@@ -565,7 +586,7 @@ fn fluid_coupling_damped_mode_and_no_bending_transfer() {
     let mut ws = driveline::assembly::Workspace::new(&m);
     let mut f = vec![0.0; m.n_dof()];
     let mut p = vec![];
-    driveline::assembly::assemble(&m, &s2, &mut ws, &mut f, &mut p, None);
+    driveline::assembly::assemble(&m, &m.params(), &s2, &mut ws, &mut f, &mut p, None);
     assert!(f.iter().all(|v| v.abs() < 1e-12), "{f:?}");
     // the transfer-matrix points give the same undamped mode
     let fc = FluidCoupling::new("fc", "a", "r", flat(k), flat(c), SpeedSource::Input, 0.0);

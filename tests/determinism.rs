@@ -7,7 +7,7 @@ use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
 use driveline::model::{Model, State};
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 /// Every number of a state, as bits.
@@ -26,11 +26,13 @@ fn bits(s: &State) -> Vec<u64> {
 /// `(steady state, state after the transient, element outputs at its end)` as bits.
 fn gearbox_run(m: &Model) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
     let mut s = State::initial(m);
-    let rep = solve_steady(m, &mut s, SteadyOptions::default()).unwrap();
+    let rep = SteadyOptions::default()
+        .solve(m, &m.params(), &mut s)
+        .unwrap();
     let mut steady = bits(&s);
     steady.push(rep.speed_scale.to_bits());
     steady.push(rep.iterations as u64);
-    let mut ga = GeneralizedAlpha::new(m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let stats = ga.run(&mut s, 0.05, &mut ()).unwrap();
     let mut tr = bits(&s);
@@ -38,7 +40,7 @@ fn gearbox_run(m: &Model) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
     tr.push(stats.factorizations as u64);
     let mut outs = Vec::new();
     for (i, _) in m.elements().iter().enumerate() {
-        for o in m.element_outputs(driveline::model::ElementId(i), &s) {
+        for o in m.element_outputs(&m.params(), driveline::model::ElementId(i), &s) {
             outs.push(o.value.to_bits());
         }
     }

@@ -7,8 +7,8 @@ use driveline::prelude::*;
 use driveline::reference::GearPair;
 use driveline::solvers::sensors::SensorSpec;
 use driveline::solvers::settle::{SettleOptions, SettleRule, run_to_steady_state};
-use driveline::solvers::statics::{StaticOptions, solve_static};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::statics::StaticOptions;
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
 use nalgebra::Vector3;
 
@@ -71,7 +71,9 @@ fn statics_of_an_unsupported_body_is_singular_and_names_it() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let e = solve_static(&m, &mut s, StaticOptions::default()).unwrap_err();
+    let e = StaticOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap_err();
     let msg = e.to_string();
     eprintln!("{msg}");
     assert!(
@@ -100,7 +102,7 @@ fn redundant_constraints_are_singular_and_name_the_equation() {
     b.add_connector(FixedJoint::new("weld_again", "g", "m"));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     let e = ga.initialize(&mut s).unwrap_err();
     let msg = e.to_string();
     eprintln!("{msg}");
@@ -125,7 +127,7 @@ fn nan_from_a_user_load_names_the_load_and_the_time() {
     })));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let e = ga.run(&mut s, 0.05, &mut ()).unwrap_err();
     let msg = e.to_string();
@@ -159,7 +161,7 @@ fn huge_step_on_a_stiff_mesh_diverges_with_a_resolution_hint() {
         reuse_jacobian: false,
         ..TransientOptions::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let e = ga.run(&mut s, 1.0, &mut ()).unwrap_err();
     let msg = e.to_string();
@@ -209,7 +211,7 @@ fn adaptive_step_underflow_names_the_stiff_element() {
         }),
         ..TransientOptions::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let e = ga.run(&mut s, 0.1, &mut ()).unwrap_err();
     let msg = e.to_string();
@@ -234,7 +236,9 @@ fn steady_state_without_a_speed_dependent_load_is_not_found() {
     let mut s = State::initial(&m);
     let o = m.nodes()[m.node_id("shaft").unwrap().index()].dof_offset;
     s.v[o + 3] = 100.0;
-    let e = solve_steady(&m, &mut s, SteadyOptions::default()).unwrap_err();
+    let e = SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap_err();
     let msg = e.to_string();
     eprintln!("{msg}");
     assert!(matches!(e, SolveError::SteadyStateNotFound { .. }), "{e:?}");
@@ -262,7 +266,9 @@ fn steady_state_of_a_train_with_no_equilibrium_diverges() {
     let mut s = State::initial(&m);
     let o = m.nodes()[m.node_id("shaft").unwrap().index()].dof_offset;
     s.v[o + 3] = 5.0;
-    let e = solve_steady(&m, &mut s, SteadyOptions::default()).unwrap_err();
+    let e = SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap_err();
     let msg = e.to_string();
     eprintln!("{msg}");
     assert!(matches!(e, SolveError::SteadyStateNotFound { .. }), "{e:?}");
@@ -297,7 +303,15 @@ fn settle_not_reached_names_the_moving_channel() {
         body: "gear".into(),
         axis: [1.0, 0.0, 0.0],
     }];
-    let e = run_to_steady_state(&m, &mut s, TransientOptions::default(), settle, &ch).unwrap_err();
+    let e = run_to_steady_state(
+        &m,
+        &m.params(),
+        &mut s,
+        TransientOptions::default(),
+        settle,
+        &ch,
+    )
+    .unwrap_err();
     let msg = e.to_string();
     eprintln!("{msg}");
     has(

@@ -2,6 +2,7 @@
 //! of a damped oscillator: the error follows the tolerance, the step grows as the motion
 //! decays, and a load step makes it shrink again.
 
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::reference::oscillator::BushingOscillator;
 use driveline::solvers::transient::{AdaptiveStep, GeneralizedAlpha, TransientOptions};
@@ -59,11 +60,11 @@ fn run(m: &Model, tol: f64, t_end: f64, reference: impl Fn(f64) -> f64) -> Run {
         }),
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let (mut err, mut last_t) = (0.0f64, 0.0);
     let mut taken = Vec::new();
-    let mut obs = |_: &Model, st: &State| {
+    let mut obs = |_: &Model, _: &Params, st: &State| {
         err = err.max((st.rigid[0].position.x - reference(st.t)).abs());
         taken.push((st.t, st.t - last_t));
         last_t = st.t;

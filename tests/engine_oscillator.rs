@@ -1,6 +1,7 @@
 //! A mass-spring-damper on a bushing against the closed form, and the observed order of
 //! accuracy of the generalized-alpha integrator.
 
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::reference::oscillator::BushingOscillator;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
@@ -38,10 +39,10 @@ fn max_error(h: f64, rho: f64) -> f64 {
         rel_tol: 1e-12,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let mut err: f64 = 0.0;
-    let mut obs = |_: &Model, st: &State| {
+    let mut obs = |_: &Model, _: &Params, st: &State| {
         err = err.max((st.rigid[0].position.x - exact(st.t)).abs());
         true
     };

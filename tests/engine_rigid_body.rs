@@ -2,6 +2,7 @@
 //! the intermediate-axis flip) and orthonormality over long runs.
 
 use driveline::math::rotation::orthonormality_error;
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Matrix3, Vector3};
@@ -41,11 +42,11 @@ fn torque_free_body_conserves_energy_and_momentum_and_flips() {
         rel_tol: 1e-14,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let (e0, h0, _) = energy_momentum(&s);
     let drift = std::cell::Cell::new((0.0f64, 0.0f64, f64::INFINITY));
-    let mut obs = |_: &Model, st: &State| {
+    let mut obs = |_: &Model, _: &Params, st: &State| {
         let (e, h, wb) = energy_momentum(st);
         let (de, dh, mw) = drift.get();
         drift.set((
@@ -86,10 +87,10 @@ fn orientation_stays_orthonormal_over_1e5_steps() {
         rho_inf: 0.9,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let worst = std::cell::Cell::new(0.0f64);
-    let mut obs = |_: &Model, st: &State| {
+    let mut obs = |_: &Model, _: &Params, st: &State| {
         let r = st.rigid[0].orientation.to_rotation_matrix().into_inner();
         worst.set(worst.get().max(orthonormality_error(&r)));
         true

@@ -3,6 +3,7 @@
 //! angle is omega t. And revolute-joint constraint violation on a spinning chain.
 
 use driveline::math::rotation::orthonormality_error;
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::solvers::sensors::{Recorder, SensorSpec};
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
@@ -44,7 +45,7 @@ fn shaft() -> Model {
 fn spinning_shaft_on_bearings_carries_its_weight() {
     let m = shaft();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let mut rec = Recorder::new(
         &m,
@@ -56,16 +57,20 @@ fn spinning_shaft_on_bearings_carries_its_weight() {
     )
     .unwrap();
     let worst = Cell::new(0.0f64);
-    let mut obs = |model: &Model, st: &State| {
+    let mut obs = |model: &Model, params: &Params, st: &State| {
         let r = st.rigid[0].orientation.to_rotation_matrix().into_inner();
         worst.set(worst.get().max(orthonormality_error(&r)));
-        driveline::model::Observer::observe(&mut rec, model, st)
+        driveline::model::Observer::observe(&mut rec, model, params, st)
     };
     let stats = ga.run(&mut s, 10.0, &mut obs).unwrap();
     assert_eq!(stats.steps, 100_000);
     let weight = 1500.0 * 9.81;
-    let fa = m.element_output("bearing_A", "force_z_n", &s).unwrap();
-    let fb = m.element_output("bearing_B", "force_z_n", &s).unwrap();
+    let fa = m
+        .element_output(&m.params(), "bearing_A", "force_z_n", &s)
+        .unwrap();
+    let fb = m
+        .element_output(&m.params(), "bearing_B", "force_z_n", &s)
+        .unwrap();
     // force on the shaft from each bearing: upward shares 0.65 and 0.35 of the weight
     let (ea, eb) = (
         (fa - 0.65 * weight) / (0.65 * weight),
@@ -118,14 +123,14 @@ fn revolute_constraints_hold_below_1e10() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let worst = Cell::new(0.0f64);
     let mut ws = driveline::assembly::Workspace::new(&m);
     let mut f = vec![0.0; m.n_dof()];
     let mut p = vec![0.0; m.n_multipliers()];
-    let mut obs = |model: &Model, st: &State| {
-        driveline::assembly::assemble(model, st, &mut ws, &mut f, &mut p, None);
+    let mut obs = |model: &Model, _: &Params, st: &State| {
+        driveline::assembly::assemble(model, &model.params(), st, &mut ws, &mut f, &mut p, None);
         worst.set(p.iter().fold(worst.get(), |a, x| a.max(x.abs())));
         true
     };

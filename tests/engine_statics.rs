@@ -2,7 +2,7 @@
 //! connector (cubic hardening spring) against its closed-form equilibrium.
 
 use driveline::prelude::*;
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use nalgebra::{Isometry3, Matrix6, SMatrix, UnitQuaternion, Vector3, Vector6};
 
 fn skew(a: &Vector3<f64>) -> nalgebra::Matrix3<f64> {
@@ -74,7 +74,9 @@ fn body_on_bushings_deflects_by_k_inverse_f() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let rep = solve_static(&m, &mut s, StaticOptions::default()).unwrap();
+    let rep = StaticOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let x = k_total.lu().solve(&load).unwrap();
     let u = s.rigid[0].position;
     let th = s.rigid[0].orientation.scaled_axis();
@@ -142,7 +144,9 @@ fn user_cubic_spring_reaches_its_closed_form_equilibrium() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    solve_static(&m, &mut s, StaticOptions::default()).unwrap();
+    StaticOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     // Cardano: k3 x^3 + k1 x - f = 0
     let p = k1 / (3.0 * k3);
     let q = f / (2.0 * k3);

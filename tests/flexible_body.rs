@@ -2,10 +2,11 @@
 //! 140 rpm on its bearing constraints under gravity, it has the static FE reactions.
 
 use driveline::fe;
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::reference::shaft_line;
 use driveline::reference::spinning_line::spinning_shaft_line;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const W: f64 = 14.6608; // 140 rpm
@@ -29,10 +30,14 @@ fn spinning_shaft_line_has_static_fe_reactions() {
     let (m, _) = model(shaft_line::default_options());
     // direct steady state at 140 rpm
     let mut s = State::initial(&m);
-    let rep = solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    let rep = SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let mut worst: f64 = 0.0;
     for (i, name) in shaft_line::BEARINGS.iter().enumerate() {
-        let r = m.element_output(name, "force_z_n", &s).unwrap();
+        let r = m
+            .element_output(&m.params(), name, "force_z_n", &s)
+            .unwrap();
         worst = worst.max(((r - exact[i]) / exact[i]).abs());
     }
     eprintln!(
@@ -59,15 +64,15 @@ fn spinning_shaft_line_has_static_fe_reactions() {
         rho_inf: 0.6,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let tb = m.element_id("TB").unwrap();
     let mut sum = 0.0;
     let mut cnt = 0.0;
-    let mut obs = |model: &Model, st: &State| {
+    let mut obs = |model: &Model, _: &Params, st: &State| {
         if st.t > 9.0 {
             sum += model
-                .element_outputs(tb, st)
+                .element_outputs(&model.params(), tb, st)
                 .iter()
                 .find(|o| o.name == "force_z_n")
                 .unwrap()

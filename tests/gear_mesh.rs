@@ -2,8 +2,9 @@
 //! split, backlash, helical forces.
 
 use driveline::elements::gear_mesh::{GearMesh, Helix};
+use driveline::model::Params;
 use driveline::prelude::*;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::cell::RefCell;
 
@@ -70,11 +71,15 @@ fn static_transmission_error_is_moment_over_stiffness() {
     };
     let m = torsional_pair(m_drive, Some(law.clone()), 0.0, 300.0, 2e4);
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
-    let te = m
-        .element_output("mesh", "transmission_error_rad", &s)
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
         .unwrap();
-    let mom = m.element_output("mesh", "moment_nm", &s).unwrap();
+    let te = m
+        .element_output(&m.params(), "mesh", "transmission_error_rad", &s)
+        .unwrap();
+    let mom = m
+        .element_output(&m.params(), "mesh", "moment_nm", &s)
+        .unwrap();
     let exact = m_drive / K_THETA;
     eprintln!("direct: TE {te:.9e} rad, moment {mom:.6} N m, M/K = {exact:.9e}");
     // Tolerance 1e-6 relative (issue): rigid centres, so TE = M/K exactly up to Newton.
@@ -84,11 +89,11 @@ fn static_transmission_error_is_moment_over_stiffness() {
     // configuration: the mesh vibration (557 Hz, zeta = 0.085) decays onto the same TE
     let m = torsional_pair(m_drive, Some(law), 0.0, 360.0, 2e4);
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     ga.run(&mut s, 3.0, &mut ()).unwrap();
     let te_t = m
-        .element_output("mesh", "transmission_error_rad", &s)
+        .element_output(&m.params(), "mesh", "transmission_error_rad", &s)
         .unwrap();
     eprintln!("time integration: TE {te_t:.9e} rad");
     assert!(((te_t - exact) / exact).abs() < 1e-6);
@@ -110,14 +115,14 @@ fn torsional_frequency_of_the_pair_matches_closed_form() {
         rel_tol: 1e-12,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let te = RefCell::new(Vec::new());
-    let mut obs = |model: &Model, st: &State| {
+    let mut obs = |model: &Model, _: &Params, st: &State| {
         te.borrow_mut().push((
             st.t,
             model
-                .element_output("mesh", "transmission_error_rad", st)
+                .element_output(&model.params(), "mesh", "transmission_error_rad", st)
                 .unwrap(),
         ));
         true
@@ -209,9 +214,17 @@ fn locked_train_splits_torque_by_stiffness() {
     let _ = "pa_mesh";
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
-    let ta = m.element_output("quill_a", "torque_nm", &s).unwrap().abs();
-    let tb = m.element_output("quill_b", "torque_nm", &s).unwrap().abs();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
+    let ta = m
+        .element_output(&m.params(), "quill_a", "torque_nm", &s)
+        .unwrap()
+        .abs();
+    let tb = m
+        .element_output(&m.params(), "quill_b", "torque_nm", &s)
+        .unwrap()
+        .abs();
     // compliance of each branch referred to the quill (gear shaft): first mesh referred to
     // the gear (km1 * 5^2), the quill, the second mesh referred to its pinion
     let ca = 1.0 / (km1 * 25.0) + 1.0 / ka + 1.0 / km2;
@@ -274,12 +287,16 @@ fn backlash_separates_teeth_when_torque_reverses() {
         step: 1e-5,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let log = RefCell::new(Vec::new());
-    let mut obs = |model: &Model, st: &State| {
-        let f = model.element_output("mesh", "mesh_force_n", st).unwrap();
-        let c = model.element_output("mesh", "contact_state", st).unwrap();
+    let mut obs = |model: &Model, _: &Params, st: &State| {
+        let f = model
+            .element_output(&model.params(), "mesh", "mesh_force_n", st)
+            .unwrap();
+        let c = model
+            .element_output(&model.params(), "mesh", "contact_state", st)
+            .unwrap();
         log.borrow_mut().push((st.t, f, c));
         true
     };

@@ -9,16 +9,20 @@ fn gear_pair_settles_to_closed_form() {
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     let stats = ga.run(&mut s, 2.0, &mut ()).unwrap();
     let (wg, f, d, fb) = gp.closed_form();
     let gear = m.node_id("gear").unwrap();
     let w = s.node_velocity(&m, gear)[3];
-    let mf = m.element_output("mesh", "mesh_force_n", &s).unwrap();
-    let md = m.element_output("mesh", "deflection_m", &s).unwrap();
+    let mf = m
+        .element_output(&m.params(), "mesh", "mesh_force_n", &s)
+        .unwrap();
+    let md = m
+        .element_output(&m.params(), "mesh", "deflection_m", &s)
+        .unwrap();
     let b = m
-        .element_output("gear_fore_bearing", "force_magnitude_n", &s)
+        .element_output(&m.params(), "gear_fore_bearing", "force_magnitude_n", &s)
         .unwrap();
     eprintln!("{stats:?}");
     eprintln!(
@@ -34,7 +38,7 @@ fn gear_pair_settles_to_closed_form() {
 
 #[test]
 fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
-    use driveline::solvers::steady::{SteadyOptions, solve_steady};
+    use driveline::solvers::steady::SteadyOptions;
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     // initial guess: the nominal speed pattern (ratio 4), not the answer
@@ -44,14 +48,20 @@ fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
     s.v[m.nodes()[p].dof_offset + 3] = 200.0;
     s.v[m.nodes()[g].dof_offset + 3] = -50.0;
     let t0 = std::time::Instant::now();
-    let rep = solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    let rep = SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let wall = t0.elapsed();
     let (wg, f, d, fb) = gp.closed_form();
     let w = s.node_velocity(&m, m.node_id("gear").unwrap())[3];
-    let mf = m.element_output("mesh", "mesh_force_n", &s).unwrap();
-    let md = m.element_output("mesh", "deflection_m", &s).unwrap();
+    let mf = m
+        .element_output(&m.params(), "mesh", "mesh_force_n", &s)
+        .unwrap();
+    let md = m
+        .element_output(&m.params(), "mesh", "deflection_m", &s)
+        .unwrap();
     let b = m
-        .element_output("gear_fore_bearing", "force_magnitude_n", &s)
+        .element_output(&m.params(), "gear_fore_bearing", "force_magnitude_n", &s)
         .unwrap();
     eprintln!("{rep:?} in {wall:?}");
     eprintln!(
@@ -64,7 +74,9 @@ fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
     assert!(((b - fb) / fb).abs() < 1e-9);
     // power balance: drive power = load power (no relative motion, nothing dissipated)
     let pin = 10e3 * s.node_velocity(&m, m.node_id("pinion").unwrap())[3];
-    let pload = m.element_output("load", "power_w", &s).unwrap();
+    let pload = m
+        .element_output(&m.params(), "load", "power_w", &s)
+        .unwrap();
     eprintln!("power in {pin:.6} W, load {pload:.6} W");
     assert!(((pin + pload) / pin).abs() < 1e-6);
 }
@@ -73,7 +85,7 @@ fn gear_pair_direct_steady_state_matches_closed_form_and_settled_run() {
 fn direct_steady_state_equals_settled_time_integration() {
     use driveline::solvers::sensors::SensorSpec;
     use driveline::solvers::settle::{SettleOptions, SettleRule, run_to_steady_state};
-    use driveline::solvers::steady::{SteadyOptions, solve_steady};
+    use driveline::solvers::steady::SteadyOptions;
     let gp = GearPair::benchmark();
     let m = gp.builder().compile().unwrap();
     let el = |e: &str, q: &str| SensorSpec::Element {
@@ -106,14 +118,23 @@ fn direct_steady_state_equals_settled_time_integration() {
         max_time: 5.0,
     };
     let mut st = State::initial(&m);
-    let settled =
-        run_to_steady_state(&m, &mut st, TransientOptions::default(), settle, &channels).unwrap();
+    let settled = run_to_steady_state(
+        &m,
+        &m.params(),
+        &mut st,
+        TransientOptions::default(),
+        settle,
+        &channels,
+    )
+    .unwrap();
     let mut sd = State::initial(&m);
     sd.v[3] = 400.0;
     sd.v[9] = -100.0;
-    solve_steady(&m, &mut sd, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut sd)
+        .unwrap();
     let mut direct = driveline::solvers::sensors::Recorder::new(&m, &channels, 0.0).unwrap();
-    let dv = direct.measure(&m, &sd);
+    let dv = direct.measure(&m, &m.params(), &sd);
     eprintln!("settled at {:.3} s", settled.settle_time);
     for (i, name) in settled.names.iter().enumerate() {
         let rel = (settled.mean[i] - dv[i]) / dv[i];

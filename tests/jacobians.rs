@@ -181,7 +181,7 @@ fn perturbed_state(model: &Model) -> State {
 fn residual(model: &Model, s: &State, ws: &mut Workspace) -> Vec<f64> {
     let mut f = vec![0.0; model.n_dof()];
     let mut p = vec![0.0; model.n_multipliers()];
-    assemble(model, s, ws, &mut f, &mut p, None);
+    assemble(model, &model.params(), s, ws, &mut f, &mut p, None);
     f.extend(p);
     f
 }
@@ -193,6 +193,7 @@ fn dense(model: &Model, s: &State, ws: &mut Workspace, c: Coefficients) -> Vec<V
     let mut p = vec![0.0; model.n_multipliers()];
     assemble(
         model,
+        &model.params(),
         s,
         ws,
         &mut f,

@@ -13,10 +13,10 @@
 
 use driveline::prelude::*;
 use driveline::reference::GearPair;
-use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
-use driveline::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalOptions, MotionKind, Whirl, modes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
+use driveline::solvers::linearize::{LinearError, LinearizeOptions};
+use driveline::solvers::modal::{ModalOptions, MotionKind, Whirl};
+use driveline::solvers::steady::SteadyOptions;
 use nalgebra::{Matrix6, Vector6};
 use std::f64::consts::PI;
 
@@ -70,7 +70,7 @@ fn tracks_follow_modes_through_crossings_and_critical_speeds_match_closed_form()
         ExcitationOrder::once_per_revolution("disk"),
         ExcitationOrder::harmonic("disk", 2.0),
     ];
-    let d = campbell(&m, &base, &opts).unwrap();
+    let d = opts.run(&m, &m.params(), &base).unwrap();
     assert_eq!(d.speeds_rpm.len(), 61);
     assert!(d.rigid_modes.iter().all(|&n| n == 1));
     assert_eq!(
@@ -193,7 +193,9 @@ fn gear_pair_campbell_is_consistent_with_direct_modes_and_serialises() {
     let mut base = State::initial(&model);
     base.v[3] = 200.0;
     base.v[9] = -50.0;
-    solve_steady(&model, &mut base, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&model, &model.params(), &mut base)
+        .unwrap();
     let n_pinion = base.v[3].abs() * 30.0 / PI;
     // the steady speed is the 5th of 9 speeds
     let speeds = CampbellOptions::rpm_range(0.0, 2.0 * n_pinion, 9);
@@ -202,15 +204,12 @@ fn gear_pair_campbell_is_consistent_with_direct_modes_and_serialises() {
         ExcitationOrder::once_per_revolution("gear"),
         ExcitationOrder::mesh("mesh", "pinion", 20),
     ];
-    let d = campbell(&model, &base, &opts).unwrap();
-    let seq = campbell(
-        &model,
-        &base,
-        &CampbellOptions {
-            parallel: false,
-            ..opts.clone()
-        },
-    )
+    let d = opts.run(&model, &model.params(), &base).unwrap();
+    let seq = CampbellOptions {
+        parallel: false,
+        ..opts.clone()
+    }
+    .run(&model, &model.params(), &base)
     .unwrap();
     // threads only change the order of floating-point reductions inside faer
     assert_eq!(d.tracks.len(), seq.tracks.len());
@@ -230,8 +229,10 @@ fn gear_pair_campbell_is_consistent_with_direct_modes_and_serialises() {
         assert!((fm - 20.0 * n / 60.0).abs() < 1e-9 * (1.0 + fm));
     }
     // at the steady speed the tracks are the direct modes
-    let lin = linearize(&model, &base, &LinearizeOptions::default()).unwrap();
-    let direct = modes(&lin, &ModalOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &base)
+        .unwrap();
+    let direct = ModalOptions::default().modes(&lin).unwrap();
     let mut at: Vec<f64> = d
         .tracks
         .iter()
@@ -285,12 +286,18 @@ fn gear_pair_campbell_is_consistent_with_direct_modes_and_serialises() {
 fn campbell_rejects_bad_input() {
     let m = rotor();
     let base = State::initial(&m);
-    let err = campbell(&m, &base, &CampbellOptions::new("nobody", vec![0.0, 100.0])).unwrap_err();
+    let err = CampbellOptions::new("nobody", vec![0.0, 100.0])
+        .run(&m, &m.params(), &base)
+        .unwrap_err();
     assert!(matches!(err, LinearError::Unknown { .. }), "{err}");
-    let err = campbell(&m, &base, &CampbellOptions::new("disk", vec![])).unwrap_err();
+    let err = CampbellOptions::new("disk", vec![])
+        .run(&m, &m.params(), &base)
+        .unwrap_err();
     assert!(matches!(err, LinearError::InvalidInput(_)));
     let mut still = base.clone();
     still.v.iter_mut().for_each(|v| *v = 0.0);
-    let err = campbell(&m, &still, &CampbellOptions::new("disk", vec![0.0, 100.0])).unwrap_err();
+    let err = CampbellOptions::new("disk", vec![0.0, 100.0])
+        .run(&m, &m.params(), &still)
+        .unwrap_err();
     assert!(err.to_string().contains("does not turn"), "{err}");
 }

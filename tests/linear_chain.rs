@@ -9,8 +9,8 @@
 
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind, modes};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind};
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::f64::consts::PI;
 
@@ -25,7 +25,9 @@ fn undamped() -> ModalOptions {
 fn two_disk_chain_matches_closed_form() {
     let ch = TorsionalChain::benchmark(2);
     let m = ch.builder().compile().unwrap();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
     // two revolute joints remove 5 DOFs each: 2 coordinates left
     assert_eq!(lin.n_dof(), 12);
     assert_eq!(lin.constraint_rank(), 10);
@@ -51,7 +53,7 @@ fn two_disk_chain_matches_closed_form() {
     // at rest under the drive torque the state is not an equilibrium: reported
     assert!((lin.residual_force() - ch.drive).abs() < 1e-9 * ch.drive);
     assert_eq!(lin.residual_constraint(), 0.0);
-    let set = modes(&lin, &undamped()).unwrap();
+    let set = undamped().modes(&lin).unwrap();
     assert_eq!(set.modes.len(), 2);
     assert_eq!(set.modes[0].kind, ModeKind::Rigid);
     assert_eq!(set.rigid_count(), 1);
@@ -85,10 +87,12 @@ fn n_disk_chain_matches_closed_form_and_hand_written_matrices() {
         let ch = TorsionalChain::benchmark(n);
         let m = ch.builder().compile().unwrap();
         let t0 = std::time::Instant::now();
-        let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+        let lin = LinearizeOptions::default()
+            .linearize(&m, &m.params(), &State::initial(&m))
+            .unwrap();
         assert_eq!(lin.n_reduced(), n);
         assert_eq!(lin.constraint_rank(), 5 * n);
-        let set = modes(&lin, &undamped()).unwrap();
+        let set = undamped().modes(&lin).unwrap();
         eprintln!(
             "N = {n}: {} DOFs, linearise + modes {:?}",
             lin.n_dof(),
@@ -132,14 +136,12 @@ fn n_disk_chain_matches_closed_form_and_hand_written_matrices() {
         assert!(e_closed < 1e-10 && e_dense < 1e-10);
         // a frequency limit keeps the rigid mode and the modes below it
         let limit = 0.5 * set.modes.last().unwrap().natural_frequency_hz;
-        let below = modes(
-            &lin,
-            &ModalOptions {
-                max_frequency_hz: Some(limit),
-                energies: false,
-                ..undamped()
-            },
-        )
+        let below = ModalOptions {
+            max_frequency_hz: Some(limit),
+            energies: false,
+            ..undamped()
+        }
+        .modes(&lin)
         .unwrap();
         let expect = set
             .modes
@@ -162,8 +164,10 @@ fn damped_chain_matches_state_space_of_hand_written_matrices() {
     let n = 4;
     let ch = TorsionalChain::benchmark(n);
     let m = ch.builder().compile().unwrap();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
-    let set = modes(&lin, &ModalOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
+    let set = ModalOptions::default().modes(&lin).unwrap();
     assert_eq!(set.method, ModalMethod::Damped);
     // hand-written: K and C tridiagonal (springs), plus the viscous load c_L on disk n
     let j = ch.inertia[0];

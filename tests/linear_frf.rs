@@ -7,10 +7,10 @@ use driveline::elements::loads::LoadFrame;
 use driveline::model::State;
 use driveline::reference::TorsionalChain;
 use driveline::solvers::frequency_response::{
-    FrfMethod, FrfOptions, HarmonicLoad, Response, frequency_response, log_grid,
+    FrfMethod, FrfOptions, HarmonicLoad, Response, log_grid,
 };
-use driveline::solvers::linearize::{LinearError, LinearModel, LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalOptions, ModeKind, modes};
+use driveline::solvers::linearize::{LinearError, LinearModel, LinearizeOptions};
+use driveline::solvers::modal::{ModalOptions, ModeKind};
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -19,7 +19,9 @@ const N: usize = 3;
 fn chain() -> (driveline::model::Model, LinearModel, TorsionalChain) {
     let ch = TorsionalChain::benchmark(N);
     let m = ch.builder().compile().unwrap();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
     (m, lin, ch)
 }
 
@@ -56,17 +58,11 @@ fn constrained_chain_receptance_matches_hand_written_matrices() {
     ];
     let freqs = log_grid(1.0, 2000.0, 40);
     for method in [FrfMethod::Sparse, FrfMethod::Dense] {
-        let frf = frequency_response(
-            &m,
-            &lin,
-            std::slice::from_ref(&load),
-            &resp,
-            &freqs,
-            &FrfOptions {
-                method,
-                ..Default::default()
-            },
-        )
+        let frf = FrfOptions {
+            method,
+            ..Default::default()
+        }
+        .response(&m, &lin, std::slice::from_ref(&load), &resp, &freqs)
         .unwrap();
         let (mut e_rot, mut e_t, mut leak) = (0.0f64, 0.0f64, 0.0f64);
         for (k, f) in freqs.iter().enumerate() {
@@ -118,7 +114,7 @@ fn receptance_peaks_sit_at_the_damped_modes() {
     // b = B w_r^2 / A (expand |A + B (w_r^2 - w^2 + 2 i zeta w_r w)|^2 / |...|^2 about w_r).
     // Here b = -0.5 (mode 1) and -6.5 (mode 2): shifts of 1.1e-4 and 2.2e-3.
     let (m, lin, ch) = chain();
-    let set = modes(&lin, &ModalOptions::default()).unwrap();
+    let set = ModalOptions::default().modes(&lin).unwrap();
     let elastic: Vec<_> = set
         .modes
         .iter()
@@ -128,16 +124,16 @@ fn receptance_peaks_sit_at_the_damped_modes() {
     let (lam, phi) = hand_modes(&ch);
     let load = HarmonicLoad::torque("disk1", [1.0, 0.0, 0.0], LoadFrame::Global);
     let mag = |f: f64| {
-        frequency_response(
-            &m,
-            &lin,
-            std::slice::from_ref(&load),
-            &[Response::dof("disk1", 3)],
-            &[f],
-            &FrfOptions::default(),
-        )
-        .unwrap()
-        .responses[0]
+        FrfOptions::default()
+            .response(
+                &m,
+                &lin,
+                std::slice::from_ref(&load),
+                &[Response::dof("disk1", 3)],
+                &[f],
+            )
+            .unwrap()
+            .responses[0]
             .magnitude[0]
     };
     for (r, md) in elastic.iter().enumerate().map(|(i, md)| (i + 1, md)) {
@@ -183,34 +179,34 @@ fn singular_dynamic_stiffness_is_an_error() {
     let (m, lin, _) = chain();
     let load = HarmonicLoad::torque("disk1", [1.0, 0.0, 0.0], LoadFrame::Global);
     for method in [FrfMethod::Sparse, FrfMethod::Dense] {
-        let err = frequency_response(
+        let err = FrfOptions {
+            method,
+            ..Default::default()
+        }
+        .response(
             &m,
             &lin,
             std::slice::from_ref(&load),
             &[Response::dof("disk1", 3)],
             &[0.0],
-            &FrfOptions {
-                method,
-                ..Default::default()
-            },
         )
         .unwrap_err();
         eprintln!("{method:?}: {err}");
         assert!(matches!(err, LinearError::Singular { frequency_hz, .. } if frequency_hz == 0.0));
     }
     // a load on ground is rejected
-    let err = frequency_response(
-        &m,
-        &lin,
-        &[HarmonicLoad::force(
-            "bearing1",
-            [1.0, 0.0, 0.0],
-            LoadFrame::Global,
-        )],
-        &[Response::dof("disk1", 3)],
-        &[1.0],
-        &FrfOptions::default(),
-    )
-    .unwrap_err();
+    let err = FrfOptions::default()
+        .response(
+            &m,
+            &lin,
+            &[HarmonicLoad::force(
+                "bearing1",
+                [1.0, 0.0, 0.0],
+                LoadFrame::Global,
+            )],
+            &[Response::dof("disk1", 3)],
+            &[1.0],
+        )
+        .unwrap_err();
     assert!(err.to_string().contains("ground"), "{err}");
 }

@@ -11,14 +11,13 @@
 //! is `diag(m, m, m, J)` per body. Strain-energy fractions of a mode `phi` follow as
 //! `phi^T K_e phi / phi^T K phi`.
 
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::reference::GearPair;
-use driveline::solvers::frequency_response::{
-    FrfOptions, HarmonicLoad, Response, frequency_response,
-};
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, modes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::frequency_response::{FrfOptions, HarmonicLoad, Response};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Complex, DMatrix, DVector, Matrix3, Vector3};
 use std::cell::RefCell;
@@ -104,12 +103,9 @@ fn hand_modes(h: &Hand) -> (Vec<f64>, DMatrix<f64>) {
 fn modes_at_rest_match_hand_assembled_matrices() {
     let gp = GearPair::benchmark();
     let model = gp.builder().compile().unwrap();
-    let lin = linearize(
-        &model,
-        &State::initial(&model),
-        &LinearizeOptions::default(),
-    )
-    .unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &State::initial(&model))
+        .unwrap();
     // the assembled matrices themselves
     let h = hand_assembled(&gp);
     let (mut em, mut ek, mut ec) = (0.0f64, 0.0f64, 0.0f64);
@@ -125,13 +121,11 @@ fn modes_at_rest_match_hand_assembled_matrices() {
     // Jacobians are exact; what is left is round-off of the rotation products.
     assert!(em < 1e-12 && ek < 1e-6 && ec < 1e-9);
 
-    let set = modes(
-        &lin,
-        &ModalOptions {
-            method: ModalMethod::Undamped,
-            ..Default::default()
-        },
-    )
+    let set = ModalOptions {
+        method: ModalMethod::Undamped,
+        ..Default::default()
+    }
+    .modes(&lin)
     .unwrap();
     let (lam, x) = hand_modes(&h);
     assert_eq!(set.modes.len(), 12);
@@ -182,7 +176,7 @@ fn modes_at_rest_match_hand_assembled_matrices() {
     assert!((r[3] * 0.1 + r[9] * 0.4).norm() < 1e-8 * r[3].norm());
 
     // damped modes vs the hand-written state space
-    let damped = modes(&lin, &ModalOptions::default()).unwrap();
+    let damped = ModalOptions::default().modes(&lin).unwrap();
     assert_eq!(damped.method, ModalMethod::Damped);
     let linv_m = h.m.clone().try_inverse().unwrap();
     let w0 = 1e4;
@@ -252,7 +246,9 @@ fn steady_pair(gp: &GearPair) -> (Model, State) {
     let mut base = State::initial(&model);
     base.v[3] = 200.0;
     base.v[9] = -50.0;
-    solve_steady(&model, &mut base, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&model, &model.params(), &mut base)
+        .unwrap();
     (model, base)
 }
 
@@ -267,7 +263,9 @@ fn compare_with_time_integration(
 ) -> f64 {
     let gp = GearPair::benchmark();
     let (model, base) = steady_pair(&gp);
-    let lin = linearize(&model, &base, &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &base)
+        .unwrap();
     assert!(lin.is_spinning());
     // an equilibrium: the force left is Newton's (mesh force 1.06e5 N)
     eprintln!(
@@ -294,15 +292,9 @@ fn compare_with_time_integration(
     };
     // sin(w t) = cos(w t - pi/2)
     let load = unit.clone().amplitude(amp).phase(-PI / 2.0);
-    let frf = frequency_response(
-        &model,
-        &lin,
-        &[load],
-        &responses,
-        &[f_hz],
-        &FrfOptions::default(),
-    )
-    .unwrap();
+    let frf = FrfOptions::default()
+        .response(&model, &lin, &[load], &responses, &[f_hz])
+        .unwrap();
     let forced = pair_with_load(&gp, marker, force, Vector3::from(dir).normalize(), amp, w);
     let mut s = base.clone();
     s.t = 0.0;
@@ -314,7 +306,7 @@ fn compare_with_time_integration(
         rel_tol: 1e-12,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&forced, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&forced, &forced.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     // transients decay with the speed mode (s = -16.7 1/s) and the least damped vibration
     // (zeta w >= 170 1/s): after 1.2 s they are below 1e-8
@@ -323,11 +315,11 @@ fn compare_with_time_integration(
     let t_fit = t_end - 15.0 * period;
     let z0 = base.rigid[1].position.z;
     let samples = RefCell::new(Vec::new());
-    let mut obs = |m: &Model, st: &State| {
+    let mut obs = |m: &Model, _: &Params, st: &State| {
         if st.t >= t_fit - 1e-12 {
             let mut row = vec![st.t];
             for (e, q) in outputs {
-                row.push(m.element_output(e, q, st).unwrap());
+                row.push(m.element_output(&m.params(), e, q, st).unwrap());
             }
             row.push(st.rigid[1].position.z - z0);
             samples.borrow_mut().push(row);
@@ -354,15 +346,9 @@ fn compare_with_time_integration(
     // (w h)^2 / 12 (1 + |d ln Y / d ln w|), the log-derivative taken from the FRF itself.
     // Tolerance: 4x that (the method's constants).
     let df = 1e-4 * f_hz;
-    let side = frequency_response(
-        &model,
-        &lin,
-        &[unit],
-        &responses,
-        &[f_hz - df, f_hz + df],
-        &FrfOptions::default(),
-    )
-    .unwrap();
+    let side = FrfOptions::default()
+        .response(&model, &lin, &[unit], &responses, &[f_hz - df, f_hz + df])
+        .unwrap();
     let period_error = (w * h).powi(2) / 12.0;
     let mut worst: f64 = 0.0;
     for (i, curve) in frf.responses.iter().enumerate() {

@@ -19,8 +19,8 @@
 //!    forward modes must be those whose frequency rises with speed.
 
 use driveline::prelude::*;
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalOptions, ModeKind, MotionKind, Whirl, modes};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalOptions, ModeKind, MotionKind, Whirl};
 use nalgebra::{DMatrix, Isometry3, Matrix6, UnitQuaternion, Vector3};
 use std::f64::consts::PI;
 
@@ -63,14 +63,16 @@ fn jeffcott_whirl_split_matches_closed_form() {
     for (frame, r) in [("x axis", UnitQuaternion::identity()), ("tilted axis", rot)] {
         for omega in [0.0, 100.0, 400.0, 1500.0] {
             let m = rotor(jeffcott_stiffness(k, kt, kax), omega, r);
-            let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+            let lin = LinearizeOptions::default()
+                .linearize(&m, &m.params(), &State::initial(&m))
+                .unwrap();
             assert_eq!(lin.is_spinning(), omega != 0.0);
             // at rest the classification axis is the option's (the rotor's axis here)
             let opts = ModalOptions {
                 axis: (r * Vector3::x()).into(),
                 ..Default::default()
             };
-            let set = modes(&lin, &opts).unwrap();
+            let set = opts.modes(&lin).unwrap();
             // spin about the free axis: one rigid motion
             assert_eq!(set.rigid_count(), 1);
             let osc: Vec<_> = set.oscillatory().collect();
@@ -194,8 +196,10 @@ fn overhung_disk_on_cantilever_matches_hand_written_gyroscopic_equations() {
     let mut worst = 0.0f64;
     for omega in [0.0, 200.0, 800.0, 2500.0] {
         let m = rotor(k, omega, UnitQuaternion::identity());
-        let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
-        let set = modes(&lin, &ModalOptions::default()).unwrap();
+        let lin = LinearizeOptions::default()
+            .linearize(&m, &m.params(), &State::initial(&m))
+            .unwrap();
+        let set = ModalOptions::default().modes(&lin).unwrap();
         let lateral: Vec<_> = set
             .oscillatory()
             .filter(|md| md.motion_kind == MotionKind::Lateral)

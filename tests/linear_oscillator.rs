@@ -6,11 +6,9 @@
 //! `1 / (2 zeta sqrt(1 - zeta^2) k)`.
 
 use driveline::prelude::*;
-use driveline::solvers::frequency_response::{
-    FrfMethod, FrfOptions, HarmonicLoad, Response, frequency_response,
-};
-use driveline::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, modes};
+use driveline::solvers::frequency_response::{FrfMethod, FrfOptions, HarmonicLoad, Response};
+use driveline::solvers::linearize::{LinearError, LinearizeOptions};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -38,10 +36,12 @@ fn inertia(i: usize) -> f64 {
 #[test]
 fn damped_modes_are_exact() {
     let m = model();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
     assert_eq!(lin.n_reduced(), 6);
     assert!(!lin.is_undamped());
-    let set = modes(&lin, &ModalOptions::default()).unwrap();
+    let set = ModalOptions::default().modes(&lin).unwrap();
     assert_eq!(set.method, ModalMethod::Damped);
     assert_eq!(set.modes.len(), 6);
     let mut worst: f64 = 0.0;
@@ -79,14 +79,14 @@ fn damped_modes_are_exact() {
 #[test]
 fn undamped_modes_are_exact() {
     let m = model();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
-    let set = modes(
-        &lin,
-        &ModalOptions {
-            method: ModalMethod::Undamped,
-            ..Default::default()
-        },
-    )
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
+    let set = ModalOptions {
+        method: ModalMethod::Undamped,
+        ..Default::default()
+    }
+    .modes(&lin)
     .unwrap();
     let mut exact: Vec<f64> = (0..6)
         .map(|i| (K[i] / inertia(i)).sqrt() / (2.0 * PI))
@@ -104,7 +104,9 @@ fn undamped_modes_are_exact() {
 #[test]
 fn receptance_and_bushing_force_match_closed_form() {
     let m = model();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
     let load = HarmonicLoad::force("mass", [1.0, 0.0, 0.0], LoadFrame::Global)
         .amplitude(100.0)
         .phase(0.3);
@@ -119,7 +121,8 @@ fn receptance_and_bushing_force_match_closed_form() {
             method,
             ..Default::default()
         };
-        let frf = frequency_response(&m, &lin, std::slice::from_ref(&load), &resp, &freqs, &opts)
+        let frf = opts
+            .response(&m, &lin, std::slice::from_ref(&load), &resp, &freqs)
             .unwrap();
         let (mut e_x, mut e_f) = (0.0f64, 0.0f64);
         for (k, f) in freqs.iter().enumerate() {
@@ -143,8 +146,10 @@ fn receptance_and_bushing_force_match_closed_form() {
 #[test]
 fn receptance_peak_is_at_the_damped_mode() {
     let m = model();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
-    let set = modes(&lin, &ModalOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
+    let set = ModalOptions::default().modes(&lin).unwrap();
     let mode = set
         .modes
         .iter()
@@ -153,16 +158,16 @@ fn receptance_peak_is_at_the_damped_mode() {
     let (s, zeta) = (mode.eigenvalue, mode.damping_ratio);
     let load = HarmonicLoad::force("mass", [1.0, 0.0, 0.0], LoadFrame::Global);
     let mag = |f: f64| {
-        frequency_response(
-            &m,
-            &lin,
-            std::slice::from_ref(&load),
-            &[Response::dof("mass", 0)],
-            &[f],
-            &FrfOptions::default(),
-        )
-        .unwrap()
-        .responses[0]
+        FrfOptions::default()
+            .response(
+                &m,
+                &lin,
+                std::slice::from_ref(&load),
+                &[Response::dof("mass", 0)],
+                &[f],
+            )
+            .unwrap()
+            .responses[0]
             .magnitude[0]
     };
     // golden-section search for the peak between 0.9 and 1.1 f_n
@@ -197,59 +202,59 @@ fn receptance_peak_is_at_the_damped_mode() {
 #[test]
 fn bad_inputs_are_typed_errors() {
     let m = model();
-    let lin = linearize(&m, &State::initial(&m), &LinearizeOptions::default()).unwrap();
-    let err = frequency_response(
-        &m,
-        &lin,
-        &[HarmonicLoad::force(
-            "nowhere",
-            [1.0, 0.0, 0.0],
-            LoadFrame::Global,
-        )],
-        &[Response::dof("mass", 0)],
-        &[1.0],
-        &FrfOptions::default(),
-    )
-    .unwrap_err();
+    let lin = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&m))
+        .unwrap();
+    let err = FrfOptions::default()
+        .response(
+            &m,
+            &lin,
+            &[HarmonicLoad::force(
+                "nowhere",
+                [1.0, 0.0, 0.0],
+                LoadFrame::Global,
+            )],
+            &[Response::dof("mass", 0)],
+            &[1.0],
+        )
+        .unwrap_err();
     assert!(
         matches!(err, LinearError::Unknown { kind: "marker", .. }),
         "{err}"
     );
-    let err = frequency_response(
-        &m,
-        &lin,
-        &[HarmonicLoad::force(
-            "mass",
-            [0.0, 0.0, 0.0],
-            LoadFrame::Global,
-        )],
-        &[Response::dof("mass", 0)],
-        &[1.0],
-        &FrfOptions::default(),
-    )
-    .unwrap_err();
+    let err = FrfOptions::default()
+        .response(
+            &m,
+            &lin,
+            &[HarmonicLoad::force(
+                "mass",
+                [0.0, 0.0, 0.0],
+                LoadFrame::Global,
+            )],
+            &[Response::dof("mass", 0)],
+            &[1.0],
+        )
+        .unwrap_err();
     assert!(matches!(err, LinearError::InvalidInput(_)), "{err}");
-    let err = frequency_response(
-        &m,
-        &lin,
-        &[HarmonicLoad::force(
-            "mass",
-            [1.0, 0.0, 0.0],
-            LoadFrame::Global,
-        )],
-        &[Response::element("spring", "no_such_output")],
-        &[1.0],
-        &FrfOptions::default(),
-    )
-    .unwrap_err();
+    let err = FrfOptions::default()
+        .response(
+            &m,
+            &lin,
+            &[HarmonicLoad::force(
+                "mass",
+                [1.0, 0.0, 0.0],
+                LoadFrame::Global,
+            )],
+            &[Response::element("spring", "no_such_output")],
+            &[1.0],
+        )
+        .unwrap_err();
     assert!(err.to_string().contains("force_x_n"), "{err}");
-    let err = modes(
-        &lin,
-        &ModalOptions {
-            max_frequency_hz: Some(-1.0),
-            ..Default::default()
-        },
-    )
+    let err = ModalOptions {
+        max_frequency_hz: Some(-1.0),
+        ..Default::default()
+    }
+    .modes(&lin)
     .unwrap_err();
     assert!(matches!(err, LinearError::InvalidInput(_)));
     // a state of another model
@@ -257,6 +262,8 @@ fn bad_inputs_are_typed_errors() {
         .builder()
         .compile()
         .unwrap();
-    let err = linearize(&m, &State::initial(&other), &LinearizeOptions::default()).unwrap_err();
+    let err = LinearizeOptions::default()
+        .linearize(&m, &m.params(), &State::initial(&other))
+        .unwrap_err();
     assert!(matches!(err, LinearError::StateMismatch(_)));
 }

@@ -6,10 +6,11 @@
 //! `cargo test --release --test long_run -- --ignored --nocapture`.
 
 use driveline::model::Observer;
+use driveline::model::Params;
 use driveline::prelude::*;
 use driveline::reference::GearPair;
 use driveline::solvers::sensors::{Recorder, SensorSpec};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicIsize, Ordering};
@@ -51,8 +52,8 @@ struct Watch {
 }
 
 impl Observer for Watch {
-    fn observe(&mut self, m: &Model, s: &State) -> bool {
-        self.rec.observe(m, s);
+    fn observe(&mut self, m: &Model, p: &Params, s: &State) -> bool {
+        self.rec.observe(m, p, s);
         self.steps += 1;
         // every 100th step: orthonormality of both bodies' rotations
         if self.steps % 100 == 0 {
@@ -94,7 +95,9 @@ fn run(n_steps: usize) -> (f64, f64, f64, f64, f64, isize, usize) {
     let mut st = State::initial(&m2);
     st.v[m2.nodes()[pinion].dof_offset + 3] = -4.0 * wg_exact;
     st.v[m2.nodes()[gear].dof_offset + 3] = wg_exact;
-    solve_steady(&m2, &mut st, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m2, &m2.params(), &mut st)
+        .unwrap();
     let wp = st.v[m2.nodes()[pinion].dof_offset + 3];
     let wg = st.v[m2.nodes()[gear].dof_offset + 3];
     let specs = [
@@ -133,7 +136,7 @@ fn run(n_steps: usize) -> (f64, f64, f64, f64, f64, isize, usize) {
         step: h,
         ..TransientOptions::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m2, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m2, &m2.params(), opts).unwrap();
     ga.initialize(&mut st).unwrap();
     let t_end = n_steps as f64 * h;
     ga.run(&mut st, t_end, &mut w).unwrap();
@@ -175,7 +178,7 @@ fn spin(m: &Model, s: &State, a: &str, b: &str) -> f64 {
         1.0,
     )
     .unwrap();
-    r.measure(m, s)[0]
+    r.measure(m, &m.params(), s)[0]
 }
 
 fn check(n_steps: usize) {

@@ -14,11 +14,9 @@ use driveline::elements::gear_mesh::MeshHarmonic;
 use driveline::error::SolveError;
 use driveline::model::{Model, State};
 use driveline::reference::GearPair;
-use driveline::solvers::periodic::{
-    Cycle, PeriodicOptions, PeriodicSolution, periodic_steady_state,
-};
+use driveline::solvers::periodic::{Cycle, PeriodicOptions, PeriodicSolution};
 use driveline::solvers::sensors::{Recorder, SensorSpec};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::f64::consts::PI;
 
@@ -82,8 +80,15 @@ fn solve_with(m: &Model, opts: PeriodicOptions) -> PeriodicSolution {
     let n = opts.steps_per_period;
     let mut s = nominal(m);
     let t = std::time::Instant::now();
-    let sol =
-        periodic_steady_state(m, &mut s, &Cycle::mesh("pinion", TEETH), &channels(), opts).unwrap();
+    let sol = opts
+        .solve(
+            m,
+            &m.params(),
+            &mut s,
+            &Cycle::mesh("pinion", TEETH),
+            &channels(),
+        )
+        .unwrap();
     eprintln!(
         "N = {n}: T = {:.12e} s, pinion {:.10} rad/s, {:?} in {:?}",
         sol.period,
@@ -106,7 +111,7 @@ fn long_run(m: &Model, h: f64, settle: f64, n: usize) -> Vec<Vec<f64>> {
         ..TransientOptions::default()
     };
     let mut s = State::initial(m);
-    let mut ga = GeneralizedAlpha::new(m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let k_settle = (settle / h).round() as usize;
     for k in 0..k_settle {
@@ -114,11 +119,11 @@ fn long_run(m: &Model, h: f64, settle: f64, n: usize) -> Vec<Vec<f64>> {
         s.t = (k + 1) as f64 * h;
     }
     let mut rec = Recorder::new(m, &channels(), 0.0).unwrap();
-    rec.record(m, &s);
+    rec.record(m, &m.params(), &s);
     for k in 0..n {
         ga.step(&mut s, h).unwrap();
         s.t = (k_settle + k + 1) as f64 * h;
-        rec.record(m, &s);
+        rec.record(m, &m.params(), &s);
     }
     rec.values
 }
@@ -317,7 +322,14 @@ fn zero_variation_reduces_to_the_stationary_closed_form() {
         warmup_periods: 0,
         ..PeriodicOptions::default()
     };
-    let sol = periodic_steady_state(&m, &mut s, &Cycle::mesh("pinion", TEETH), &channels(), opts)
+    let sol = opts
+        .solve(
+            &m,
+            &m.params(),
+            &mut s,
+            &Cycle::mesh("pinion", TEETH),
+            &channels(),
+        )
         .unwrap();
     eprintln!("{:?}", sol.report);
     let t_cf = 2.0 * PI / TEETH as f64 / (4.0 * wg.abs());
@@ -346,18 +358,21 @@ fn zero_variation_reduces_to_the_stationary_closed_form() {
     // from the direct stationary steady state the shooting residual is already within
     // tolerance: no Newton iteration, and the values are the direct solver's
     let mut s = nominal(&m);
-    let sol = periodic_steady_state(
-        &m,
-        &mut s,
-        &Cycle::mesh("pinion", TEETH),
-        &channels(),
-        PeriodicOptions::default(),
-    )
-    .unwrap();
+    let sol = PeriodicOptions::default()
+        .solve(
+            &m,
+            &m.params(),
+            &mut s,
+            &Cycle::mesh("pinion", TEETH),
+            &channels(),
+        )
+        .unwrap();
     let mut sd = nominal(&m);
-    solve_steady(&m, &mut sd, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut sd)
+        .unwrap();
     let mut rec = Recorder::new(&m, &channels(), 0.0).unwrap();
-    let direct = rec.measure(&m, &sd);
+    let direct = rec.measure(&m, &m.params(), &sd);
     eprintln!("{:?}", sol.report);
     assert_eq!(sol.report.iterations, 0);
     for (c, want) in sol.channels.iter().zip(&direct).take(ANGLE) {
@@ -405,7 +420,7 @@ fn errors_are_typed_and_name_the_cause() {
     let m = with_stiffness_variation();
     let run = |cycle: Cycle, opts: PeriodicOptions, ch: &[SensorSpec]| {
         let mut s = nominal(&m);
-        periodic_steady_state(&m, &mut s, &cycle, ch, opts)
+        opts.solve(&m, &m.params(), &mut s, &cycle, ch)
     };
     let def = PeriodicOptions::default();
     // unknown reference body
@@ -456,7 +471,7 @@ fn errors_are_typed_and_name_the_cause() {
     }
     // a reference body that does not spin: nothing turns at all
     let mut s = State::initial(&m);
-    match periodic_steady_state(&m, &mut s, &Cycle::mesh("pinion", TEETH), &[], def) {
+    match def.solve(&m, &m.params(), &mut s, &Cycle::mesh("pinion", TEETH), &[]) {
         Err(SolveError::SteadyStateNotFound { reason }) => {
             assert!(reason.contains("pinion"), "{reason}")
         }

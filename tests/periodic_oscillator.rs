@@ -15,9 +15,7 @@ use driveline::elements::loads::UserLoad;
 use driveline::error::SolveError;
 use driveline::model::connector::relative_twist;
 use driveline::prelude::*;
-use driveline::solvers::periodic::{
-    Cycle, PeriodicOptions, PeriodicSolution, periodic_steady_state,
-};
+use driveline::solvers::periodic::{Cycle, PeriodicOptions, PeriodicSolution};
 use driveline::solvers::sensors::SensorSpec;
 use nalgebra::{Complex, DMatrix, DVector, Vector3};
 use std::f64::consts::PI;
@@ -147,8 +145,15 @@ fn solve_with(m: &Model, n: usize, fresh: bool) -> PeriodicSolution {
         ..PeriodicOptions::default()
     };
     opts.transient.reuse_jacobian = !fresh;
-    let sol =
-        periodic_steady_state(m, &mut s, &Cycle::mesh("rotor", Z), &channels(), opts).unwrap();
+    let sol = opts
+        .solve(
+            m,
+            &m.params(),
+            &mut s,
+            &Cycle::mesh("rotor", Z),
+            &channels(),
+        )
+        .unwrap();
     eprintln!("N = {n}: T = {:.12e} s, {:?}", sol.period, sol.report);
     sol
 }
@@ -376,8 +381,15 @@ fn time_periodic_forcing_matches_discrete_closed_form() {
         ..PeriodicOptions::default()
     };
     let period = 2.0 * PI / big_w;
-    let sol =
-        periodic_steady_state(&m, &mut s, &Cycle::Time { period }, &channels()[..1], opts).unwrap();
+    let sol = opts
+        .solve(
+            &m,
+            &m.params(),
+            &mut s,
+            &Cycle::Time { period },
+            &channels()[..1],
+        )
+        .unwrap();
     eprintln!("{:?}", sol.report);
     assert_eq!(sol.period, period);
     assert_eq!(sol.reference_speed, 0.0);
@@ -408,13 +420,7 @@ fn spinning_body_must_be_axisymmetric_unless_whole_revolutions() {
     // transverse inertias 0.3 and 0.4: a half-revolution shift is not a symmetry
     let m = rotor_model(exc(), [0.5, 0.3, 0.4]);
     let mut s = State::initial(&m);
-    match periodic_steady_state(
-        &m,
-        &mut s,
-        &Cycle::mesh("rotor", Z),
-        &[],
-        PeriodicOptions::default(),
-    ) {
+    match PeriodicOptions::default().solve(&m, &m.params(), &mut s, &Cycle::mesh("rotor", Z), &[]) {
         Err(SolveError::SteadyStateNotFound { reason }) => {
             eprintln!("{reason}");
             assert!(reason.contains("'rotor'") && reason.contains("axisymmetric"));
@@ -428,8 +434,9 @@ fn spinning_body_must_be_axisymmetric_unless_whole_revolutions() {
         body: "rotor".into(),
         angle: 2.0 * PI,
     };
-    let sol =
-        periodic_steady_state(&m, &mut s, &cycle, &channels(), PeriodicOptions::default()).unwrap();
+    let sol = PeriodicOptions::default()
+        .solve(&m, &m.params(), &mut s, &cycle, &channels())
+        .unwrap();
     let y = sol.channel("mass.position_y_m").unwrap();
     let (a1, a2) = (
         y.harmonic(1).unwrap().amplitude,

@@ -370,6 +370,7 @@ fn dense(m: &Model, s: &State, c: Coefficients) -> DMatrix<f64> {
     let mut p = vec![0.0; m.n_multipliers()];
     assemble(
         m,
+        &m.params(),
         s,
         &mut Workspace::new(m),
         &mut f,
@@ -392,7 +393,15 @@ fn dense(m: &Model, s: &State, c: Coefficients) -> DMatrix<f64> {
 fn forces(m: &Model, s: &State) -> Vec<f64> {
     let mut f = vec![0.0; m.n_dof()];
     let mut p = vec![0.0; m.n_multipliers()];
-    assemble(m, s, &mut Workspace::new(m), &mut f, &mut p, None);
+    assemble(
+        m,
+        &m.params(),
+        s,
+        &mut Workspace::new(m),
+        &mut f,
+        &mut p,
+        None,
+    );
     f.extend(p);
     f
 }
@@ -414,8 +423,8 @@ fn config(cases: u32) -> ProptestConfig {
 /// Contact state of the gear mesh `E` (if any) at `s`: flank in contact, and whether
 /// it carries force.
 fn contact(m: &Model, s: &State) -> Option<(i64, bool)> {
-    let st = m.element_output("E", "contact_state", s)?;
-    let f = m.element_output("E", "mesh_force_n", s)?;
+    let st = m.element_output(&m.params(), "E", "contact_state", s)?;
+    let f = m.element_output(&m.params(), "E", "mesh_force_n", s)?;
     Some((st as i64, f != 0.0))
 }
 
@@ -471,8 +480,8 @@ proptest! {
                     "{kind:?}: dof {k}: R F = {va:?}, rotated model F = {vb:?}");
             }
             // scalar outputs are equal; force and moment components (global axes) rotate
-            let oa = ma.element_outputs(ma.element_id("E").unwrap(), &sa);
-            let get = |mm: &Model, ss: &State, n: &str| mm.element_output("E", n, ss).unwrap();
+            let oa = ma.element_outputs(&ma.params(), ma.element_id("E").unwrap(), &sa);
+            let get = |mm: &Model, ss: &State, n: &str| mm.element_output(&mm.params(), "E", n, ss).unwrap();
             for out in &oa {
                 let n = &out.name;
                 let vector = n.starts_with("force_") || n.starts_with("moment_") || n.starts_with("reaction_");
@@ -649,7 +658,7 @@ proptest! {
         let w_max = sym.symmetric_eigenvalues().max().sqrt();
         let h = 2.0 * std::f64::consts::PI / w_max / 40.0;
         let opts = TransientOptions { step: h, rho_inf: 1.0, abs_tol: 1e-12, rel_tol: 1e-12, abs_tol_force: 1e-9, reuse_jacobian: false, ..Default::default() };
-        let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+        let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
         let mut s = State::initial(&m);
         ga.initialize(&mut s).unwrap();
         let energy = |s: &State| kinetic(&m, s) + bushing_energy(&m, s, "K1", &k1) + bushing_energy(&m, s, "K2", &k2);

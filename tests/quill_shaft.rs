@@ -4,7 +4,7 @@
 use driveline::elements::beam::QuillShaft;
 use driveline::fe::{Material, Section, ShearModel};
 use driveline::prelude::*;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 const L: f64 = 2.0;
@@ -101,10 +101,12 @@ fn quill_torsional_stiffness_while_spinning() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    let mut ga = GeneralizedAlpha::new(&m, TransientOptions::default()).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), TransientOptions::default()).unwrap();
     ga.initialize(&mut s).unwrap();
     ga.run(&mut s, 5.0, &mut ()).unwrap();
-    let twist = m.element_output("quill", "twist_rad", &s).unwrap();
+    let twist = m
+        .element_output(&m.params(), "quill", "twist_rad", &s)
+        .unwrap();
     let sec = section();
     // B (pinion) lags A (gear) about +x, i.e. leads it about A's x axis, which points to -x
     let exact = t * L / (80.8e9 * sec.j());
@@ -113,7 +115,9 @@ fn quill_torsional_stiffness_while_spinning() {
     // Tolerance 1e-6: the torsional vibration (9.6 Hz, beta = 1e-2 s: zeta = 0.3) has
     // decayed after 5 s; the remaining error is the Newton tolerance.
     assert!(((twist - exact) / exact).abs() < 1e-6);
-    let tq = m.element_output("quill", "torque_nm", &s).unwrap();
+    let tq = m
+        .element_output(&m.params(), "quill", "torque_nm", &s)
+        .unwrap();
     assert!(((tq.abs() - t) / t).abs() < 1e-6, "torque {tq}");
 }
 
@@ -146,7 +150,9 @@ fn quill_bending_stiffness_while_spinning() {
     ));
     let m = b.compile().unwrap();
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let y = s.rigid[1].position.y;
     let sec = section();
     let (e, g) = (210e9, 80.8e9);

@@ -30,7 +30,7 @@
 use driveline::math::table::Table;
 use driveline::prelude::*;
 use driveline::solvers::sensors::{Recorder, SensorSpec};
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude as rp;
@@ -101,6 +101,7 @@ fn rapier_body(
 fn integrator(model: &Model, h: f64) -> GeneralizedAlpha<'_> {
     GeneralizedAlpha::new(
         model,
+        &model.params(),
         TransientOptions {
             step: h,
             ..Default::default()
@@ -208,7 +209,11 @@ fn spin_driveline(torque: [f64; 3]) -> SpinRun {
             ]
         })
         .collect();
-    let out = |q: &str| model.element_output("joint", q, &st).unwrap();
+    let out = |q: &str| {
+        model
+            .element_output(&model.params(), "joint", q, &st)
+            .unwrap()
+    };
     SpinRun {
         samples,
         reaction_moment: Vector3::new(
@@ -717,10 +722,10 @@ fn unbalance_driveline() -> (Vec<[f64; 3]>, f64) {
     let mut ga = integrator(&model, UNB_DT);
     ga.initialize(&mut st).unwrap();
     let mut out = Vec::new();
-    let mut obs = |m: &Model, s: &State| {
+    let mut obs = |m: &Model, _: &Params, s: &State| {
         if s.t >= UNB_WINDOW - 1e-12 {
             let out_of = |q: &str| {
-                m.element_outputs(id, s)
+                m.element_outputs(&m.params(), id, s)
                     .into_iter()
                     .find(|o| o.name == q)
                     .unwrap()
@@ -939,11 +944,17 @@ fn bushing_static_deflection() {
     let defl = |st: &State| -> Vec<f64> {
         names
             .iter()
-            .map(|n| model.element_output("bush", n, st).unwrap())
+            .map(|n| {
+                model
+                    .element_output(&model.params(), "bush", n, st)
+                    .unwrap()
+            })
             .collect()
     };
     let mut st = State::initial(&model);
-    solve_static(&model, &mut st, StaticOptions::default()).unwrap();
+    StaticOptions::default()
+        .solve(&model, &model.params(), &mut st)
+        .unwrap();
     let dl_static = defl(&st);
     let mut st = State::initial(&model);
     let mut ga = integrator(&model, 1e-3);
@@ -1059,9 +1070,9 @@ fn driveline_unbalance_reaction_without_startup_ringing() {
     let mut ga = integrator(&model, UNB_DT);
     ga.initialize(&mut st).unwrap();
     let (mut worst, mut at) = (0.0f64, 0.0);
-    let mut obs = |m: &Model, s: &State| {
+    let mut obs = |m: &Model, _: &Params, s: &State| {
         let e = (m
-            .element_output("joint", "reaction_magnitude_n", s)
+            .element_output(&m.params(), "joint", "reaction_magnitude_n", s)
             .unwrap()
             / exact
             - 1.0)
@@ -1149,12 +1160,12 @@ fn driveline_spinning_joint_reaction_moment_accuracy() {
     let mut ga = integrator(&model, 1e-4);
     ga.initialize(&mut st).unwrap();
     let (mut worst, mut at) = (0.0f64, 0.0);
-    let mut obs = |m: &Model, s: &State| {
+    let mut obs = |m: &Model, _: &Params, s: &State| {
         let mx = m
-            .element_output("joint", "reaction_moment_x_nm", s)
+            .element_output(&m.params(), "joint", "reaction_moment_x_nm", s)
             .unwrap();
         let mz = m
-            .element_output("joint", "reaction_moment_z_nm", s)
+            .element_output(&m.params(), "joint", "reaction_moment_z_nm", s)
             .unwrap();
         let e = (mx + 4.0).abs().max((mz - 3.0).abs());
         if e > worst {

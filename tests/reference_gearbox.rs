@@ -5,7 +5,7 @@ use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::gearbox;
 use driveline::reference::gearbox::{ReferenceGearbox, ShaftLineModes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use std::path::Path;
 
 #[test]
@@ -60,7 +60,9 @@ fn hard_mounted_steady_state() {
     }
     let m = spec.to_builder().unwrap().compile().unwrap();
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let w = s.node_velocity(&m, m.node_id("2RG").unwrap())[3];
     let w_eq = gearbox::propeller_equilibrium_speed();
     eprintln!("2RG at {w:.9} rad/s, propeller-law equilibrium {w_eq:.9} rad/s");
@@ -73,12 +75,14 @@ fn hard_mounted_steady_state() {
     // power and the speed settles slightly lower (about 6e-8 here).
     let m = ReferenceGearbox::hard().build().unwrap();
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let wd = s.node_velocity(&m, m.node_id("2RG").unwrap())[3];
     eprintln!("with quill damping: 2RG at {wd:.9} rad/s");
     assert!(wd < w && ((wd - w_eq) / w_eq).abs() < 1e-6);
     for mesh in gearbox::mesh_names() {
-        let o = |q: &str| m.element_output(&mesh, q, &s).unwrap();
+        let o = |q: &str| m.element_output(&m.params(), &mesh, q, &s).unwrap();
         let (te, corr, defl, mom) = (
             o("transmission_error_rad"),
             o("centre_motion_rad"),
@@ -110,9 +114,11 @@ fn second_stage_shares_torque_by_symmetry_without_gravity() {
     spec.gravity = [0.0; 3];
     let m = spec.to_builder().unwrap().compile().unwrap();
     let mut s = State::initial(&m);
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let t = |q: &str| {
-        m.element_output(&format!("M2_{q}"), "moment_nm", &s)
+        m.element_output(&m.params(), &format!("M2_{q}"), "moment_nm", &s)
             .unwrap()
     };
     let (ur, lr, ul, ll) = (t("UR"), t("LR"), t("UL"), t("LL"));

@@ -5,10 +5,11 @@
 //! whirl in a time integration from the same state.
 
 use driveline::io::scenario::Scenario;
+use driveline::model::Params;
 use driveline::model::{Model, State};
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalOptions, Whirl, modes};
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalOptions, Whirl};
+use driveline::solvers::steady::SteadyOptions;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use std::f64::consts::PI;
 
@@ -17,15 +18,19 @@ fn propeller_whirl_growth_rate_linear_vs_time_integration() {
     let sc = Scenario::open("hard_mounted").unwrap();
     let model = sc.compile().unwrap();
     let mut steady = State::initial(&model);
-    solve_steady(&model, &mut steady, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&model, &model.params(), &mut steady)
+        .unwrap();
 
     // Linear: the modes below 20 Hz, exactly one with negative damping.
-    let lin = linearize(&model, &steady, &LinearizeOptions::default()).unwrap();
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &steady)
+        .unwrap();
     let opts = ModalOptions {
         max_frequency_hz: Some(20.0),
         ..Default::default()
     };
-    let set = modes(&lin, &opts).unwrap();
+    let set = opts.modes(&lin).unwrap();
     let unstable: Vec<_> = set
         .modes
         .iter()
@@ -60,11 +65,11 @@ fn propeller_whirl_growth_rate_linear_vs_time_integration() {
         rho_inf: an.rho_inf,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&model, topts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&model, &model.params(), topts).unwrap();
     ga.initialize(&mut s).unwrap();
     let t0 = s.t;
     let mut samples: Vec<(f64, f64, f64)> = Vec::new();
-    let mut obs = |m: &Model, st: &State| {
+    let mut obs = |m: &Model, _: &Params, st: &State| {
         let v = st.node_velocity(m, prop);
         samples.push((st.t - t0, v[1], v[2]));
         true

@@ -6,7 +6,7 @@
 use driveline::elements::bearing::hertz_ball::{Arrangement, BallBearing};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use driveline::spec::*;
 
 const TOUR: &str = r#"<?xml version="1.0"?>
@@ -171,8 +171,12 @@ fn elastomeric_coupling_twists_by_torque_over_stiffness() {
     let sc = Scenario::from_xml(xml, "twist", None).unwrap();
     let model = sc.compile().unwrap();
     let mut st = State::initial(&model);
-    solve_static(&model, &mut st, StaticOptions::default()).unwrap();
-    let twist = model.element_output("C", "twist_rad", &st).unwrap();
+    StaticOptions::default()
+        .solve(&model, &model.params(), &mut st)
+        .unwrap();
+    let twist = model
+        .element_output(&model.params(), "C", "twist_rad", &st)
+        .unwrap();
     let k = 300.0 * 180.0 / std::f64::consts::PI;
     let exact = 0.01 / k;
     let e = (twist / exact - 1.0).abs();
@@ -201,16 +205,15 @@ fn ball_bearing_from_the_scenario_deflects_like_the_bearing_model() {
     let sc = Scenario::from_xml(xml, "journal", None).unwrap_or_else(|e| panic!("{e}"));
     let model = sc.compile().unwrap();
     let mut st = State::initial(&model);
-    solve_static(
-        &model,
-        &mut st,
-        StaticOptions {
-            max_iterations: 100,
-            abs_tol: 1e-15,
-        },
-    )
+    StaticOptions {
+        max_iterations: 100,
+        abs_tol: 1e-15,
+    }
+    .solve(&model, &model.params(), &mut st)
     .unwrap();
-    let dy = model.element_output("B", "dy_m", &st).unwrap();
+    let dy = model
+        .element_output(&model.params(), "B", "dy_m", &st)
+        .unwrap();
     let BallBearingSource::Geometry(g) = &sc.spec.ball_bearings[0].source else {
         panic!()
     };

@@ -4,7 +4,7 @@
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::GearPair;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 use std::path::Path;
 
 #[test]
@@ -24,13 +24,19 @@ fn gear_pair_scenario_matches_the_closed_form() {
     );
     s.v[m.nodes()[pi].dof_offset + 3] = 200.0;
     s.v[m.nodes()[gi].dof_offset + 3] = -50.0;
-    solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
+    SteadyOptions::default()
+        .solve(&m, &m.params(), &mut s)
+        .unwrap();
     let (wg, f, d, fb) = GearPair::benchmark().closed_form();
     let w = s.node_velocity(&m, m.node_id("gear").unwrap())[3];
-    let mf = m.element_output("mesh", "mesh_force_n", &s).unwrap();
-    let md = m.element_output("mesh", "deflection_m", &s).unwrap();
+    let mf = m
+        .element_output(&m.params(), "mesh", "mesh_force_n", &s)
+        .unwrap();
+    let md = m
+        .element_output(&m.params(), "mesh", "deflection_m", &s)
+        .unwrap();
     let b = m
-        .element_output("gear_fore", "force_magnitude_n", &s)
+        .element_output(&m.params(), "gear_fore", "force_magnitude_n", &s)
         .unwrap();
     // Tolerance 1e-9 relative: the direct steady state is exact up to Newton's tolerance.
     for (got, want) in [(w, wg), (mf, f), (md, d), (b, fb)] {

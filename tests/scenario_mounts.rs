@@ -4,13 +4,15 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::{Model, State};
-use driveline::solvers::statics::{StaticOptions, solve_static};
+use driveline::solvers::statics::StaticOptions;
 use driveline::spec::build::coupling_coefficients;
 use driveline::spec::*;
 
 fn static_state(model: &Model) -> State {
     let mut s = State::initial(model);
-    solve_static(model, &mut s, StaticOptions::default()).unwrap();
+    StaticOptions::default()
+        .solve(model, &model.params(), &mut s)
+        .unwrap();
     s
 }
 
@@ -42,7 +44,11 @@ fn chocked_block_stays_at_its_installed_position() {
         .spec
         .mounts
         .iter()
-        .map(|m| model.element_output(&m.name, "force_z_n", &s0).unwrap())
+        .map(|m| {
+            model
+                .element_output(&model.params(), &m.name, "force_z_n", &s0)
+                .unwrap()
+        })
         .sum();
     assert!(
         (fz - 35000.0 * 9.81).abs() <= 1e-9 * 35000.0 * 9.81,
@@ -155,7 +161,11 @@ fn chocked_preload_carries_moments_of_an_offset_load() {
         let f: f64 = s
             .mounts
             .iter()
-            .map(|m| model.element_output(&m.name, q, &s0).unwrap())
+            .map(|m| {
+                model
+                    .element_output(&model.params(), &m.name, q, &s0)
+                    .unwrap()
+            })
             .sum();
         let want = -5800.0 * s.gravity[k];
         assert!(

@@ -9,7 +9,7 @@ use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
 fn run(model: &Model, opts: TransientOptions, t_end: f64) -> Vec<f64> {
     let mut state = State::initial(model);
-    let mut ga = GeneralizedAlpha::new(model, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(model, &model.params(), opts).unwrap();
     ga.initialize(&mut state).unwrap();
     ga.run(&mut state, t_end, &mut ()).unwrap();
     (1..=10)

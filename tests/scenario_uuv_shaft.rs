@@ -14,8 +14,8 @@ use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration, from_spec};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::uuv;
-use driveline::solvers::linearize::{LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind, modes};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeKind, MotionKind};
 
 fn scenario() -> Scenario {
     let p = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/uuv_shaft.urdf");
@@ -97,20 +97,15 @@ fn exact_first_hz() -> f64 {
 fn first_torsional_frequency_of_the_multibody_linearisation() {
     let sc = scenario();
     let model = sc.compile().unwrap();
-    let lin = linearize(
-        &model,
-        &State::initial(&model),
-        &LinearizeOptions::default(),
-    )
-    .unwrap();
-    let set = modes(
-        &lin,
-        &ModalOptions {
-            method: ModalMethod::Undamped,
-            energies: false,
-            ..Default::default()
-        },
-    )
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &State::initial(&model))
+        .unwrap();
+    let set = ModalOptions {
+        method: ModalMethod::Undamped,
+        energies: false,
+        ..Default::default()
+    }
+    .modes(&lin)
     .unwrap();
     let torsional: Vec<f64> = set
         .modes

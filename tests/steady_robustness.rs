@@ -5,21 +5,30 @@
 
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 
 #[test]
 fn steady_state_from_the_rest_equilibrium_converges() {
     let sc = Scenario::open("hard_mounted").unwrap();
     let model = sc.compile().unwrap();
     let mut nominal = State::initial(&model);
-    let a = solve_steady(&model, &mut nominal, SteadyOptions::default()).unwrap();
+    let a = SteadyOptions::default()
+        .solve(&model, &model.params(), &mut nominal)
+        .unwrap();
     let mut rest = driveline::analyses::chock::rest_state(&sc.spec, &model).unwrap();
     let open_meshes = ["M1_LL", "M2_UR"]
         .iter()
-        .filter(|m| model.element_output(m, "contact_state", &rest).unwrap() == 0.0)
+        .filter(|m| {
+            model
+                .element_output(&model.params(), m, "contact_state", &rest)
+                .unwrap()
+                == 0.0
+        })
         .count();
     assert_eq!(open_meshes, 2, "the start must have meshes out of contact");
-    let b = solve_steady(&model, &mut rest, SteadyOptions::default()).unwrap();
+    let b = SteadyOptions::default()
+        .solve(&model, &model.params(), &mut rest)
+        .unwrap();
     eprintln!(
         "from the undeformed guess: {} iterations, speed x {:.10}; from rest: {} iterations, speed x {:.10}",
         a.iterations, a.speed_scale, b.iterations, b.speed_scale
@@ -33,8 +42,12 @@ fn steady_state_from_the_rest_equilibrium_converges() {
     for m in [
         "M1_UR", "M1_LR", "M1_UL", "M1_LL", "M2_UR", "M2_LR", "M2_UL", "M2_LL",
     ] {
-        let x = model.element_output(m, "moment_nm", &nominal).unwrap();
-        let y = model.element_output(m, "moment_nm", &rest).unwrap();
+        let x = model
+            .element_output(&model.params(), m, "moment_nm", &nominal)
+            .unwrap();
+        let y = model
+            .element_output(&model.params(), m, "moment_nm", &rest)
+            .unwrap();
         assert!(((y - x) / x).abs() < 2e-3, "{m}: {y} vs {x}");
     }
     assert!(b.residual_force < 1e-3 && b.residual_constraint < 1e-9);

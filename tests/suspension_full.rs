@@ -12,7 +12,7 @@ use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_ref
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
-use driveline::solvers::steady::{SteadyOptions, solve_steady};
+use driveline::solvers::steady::SteadyOptions;
 
 #[test]
 fn layout_reads_back_the_reference_design() {
@@ -132,8 +132,10 @@ fn synthesis_optimum_satisfies_the_constraints_rerun_from_its_file() {
     let report = |sc: &Scenario| {
         let m = sc.compile().unwrap();
         let mut s = State::initial(&m);
-        solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
-        SteadyStateReport::measure(&m, &s, Some(&sc.spec))
+        SteadyOptions::default()
+            .solve(&m, &m.params(), &mut s)
+            .unwrap();
+        SteadyStateReport::measure(&m, &m.params(), &s, Some(&sc.spec))
     };
     let opt = report(&sc);
     let hard = report(&Scenario::builtin("hard_mounted").unwrap().unwrap());
@@ -169,8 +171,10 @@ fn hard_mounted_counterpart_loads_match_the_reference_scenario() {
     let loads = |spec: &driveline::spec::ModelSpec| {
         let m = spec.to_builder().unwrap().compile().unwrap();
         let mut s = State::initial(&m);
-        solve_steady(&m, &mut s, SteadyOptions::default()).unwrap();
-        let r = SteadyStateReport::measure(&m, &s, Some(spec));
+        SteadyOptions::default()
+            .solve(&m, &m.params(), &mut s)
+            .unwrap();
+        let r = SteadyStateReport::measure(&m, &m.params(), &s, Some(spec));
         [
             r.bearing("TB").unwrap().force_n[2],
             r.bearing("GB1").unwrap().magnitude_n,

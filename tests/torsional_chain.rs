@@ -13,14 +13,19 @@ fn run(n: usize, h: f64) -> (f64, f64) {
         rho_inf: 0.9,
         ..Default::default()
     };
-    let mut ga = GeneralizedAlpha::new(&model, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&model, &model.params(), opts).unwrap();
     ga.initialize(&mut state).unwrap();
     let stats = ga.run(&mut state, 2.0, &mut ()).unwrap();
     eprintln!("{stats:?}");
     let last = model.node_id(&TorsionalChain::disk(n)).unwrap();
     let w = state.node_velocity(&model, last)[3];
     let twist = model
-        .element_output(&TorsionalChain::spring(1), "twist_rad", &state)
+        .element_output(
+            &model.params(),
+            &TorsionalChain::spring(1),
+            "twist_rad",
+            &state,
+        )
         .unwrap();
     (w, twist)
 }

@@ -6,6 +6,7 @@
 //! tolerance; with the correction-norm criterion it converges like the tolerance.
 
 use driveline::elements::gear_mesh::MeshHarmonic;
+use driveline::model::Params;
 use driveline::model::{Model, State};
 use driveline::reference::GearPair;
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
@@ -28,11 +29,11 @@ fn mean_speed(reuse: bool, tol: f64) -> f64 {
         reuse_jacobian: reuse,
         ..TransientOptions::default()
     };
-    let mut ga = GeneralizedAlpha::new(&m, opts).unwrap();
+    let mut ga = GeneralizedAlpha::new(&m, &m.params(), opts).unwrap();
     ga.initialize(&mut s).unwrap();
     let g = m.nodes()[m.node_id("gear").unwrap().index()].dof_offset + 3;
     let (mut sum, mut n) = (0.0, 0usize);
-    let mut obs = |_: &Model, st: &State| {
+    let mut obs = |_: &Model, _: &Params, st: &State| {
         if st.t > 0.8 + 1e-9 {
             sum += st.v[g];
             n += 1;

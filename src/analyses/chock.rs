@@ -10,7 +10,7 @@
 //!    ([`ModelSpec::share_chock_wrench`]).
 
 use crate::model::{Model, ModelBuilder, State};
-use crate::solvers::statics::{StaticOptions, solve_static};
+use crate::solvers::statics::StaticOptions;
 use crate::spec::chock::{Preloads, chock_joint};
 use crate::spec::{ModelSpec, SpecError};
 use nalgebra::Vector6;
@@ -24,13 +24,14 @@ pub fn preloads(spec: &ModelSpec) -> Result<Preloads, SpecError> {
         return Ok(out);
     }
     let model = spec.rest_builder()?.compile()?;
+    let params = model.params();
     let mut state = State::initial(&model);
-    solve_static(&model, &mut state, StaticOptions::default())?;
+    StaticOptions::default().solve(&model, &params, &mut state)?;
     for body in bodies {
         let joint = chock_joint(body);
         let get = |q: &str| {
             model
-                .element_output(&joint, q, &state)
+                .element_output(&params, &joint, q, &state)
                 .ok_or_else(|| SpecError::Chock {
                     body: body.into(),
                     reason: format!("no output {q} of the chock joint"),
@@ -62,7 +63,7 @@ pub fn builder(spec: &ModelSpec) -> Result<ModelBuilder, SpecError> {
 pub fn rest_state(spec: &ModelSpec, model: &Model) -> Result<State, SpecError> {
     let rest = spec.rest_builder()?.compile()?;
     let mut rs = State::initial(&rest);
-    solve_static(&rest, &mut rs, StaticOptions::default())?;
+    StaticOptions::default().solve(&rest, &rest.params(), &mut rs)?;
     let mut s = State::initial(model);
     if rs.rigid.len() != s.rigid.len() || rs.linear.len() != s.linear.len() {
         return Err(SpecError::Chock {

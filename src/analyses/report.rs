@@ -4,7 +4,7 @@
 //! `couplings[]`, `case`, `isolators[]`).
 
 use crate::model::nodes::NodeInit;
-use crate::model::{ElementId, Model, State};
+use crate::model::{ElementId, Model, Params, State};
 use crate::spec::{CouplingJointSpec, ModelSpec};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -87,9 +87,9 @@ pub struct SteadyStateReport {
     pub isolators: Vec<BearingLoad>,
 }
 
-fn output(model: &Model, id: ElementId, state: &State) -> BTreeMap<String, f64> {
+fn output(model: &Model, params: &Params, id: ElementId, state: &State) -> BTreeMap<String, f64> {
     model
-        .element_outputs(id, state)
+        .element_outputs(params, id, state)
         .into_iter()
         .map(|o| (o.name, o.value))
         .collect()
@@ -112,7 +112,12 @@ fn within(limits: &CouplingJointSpec, m: &Misalignment) -> Option<bool> {
 
 impl SteadyStateReport {
     /// The report of `model` at `state`; `spec` supplies coupling limits (optional).
-    pub fn measure(model: &Model, state: &State, spec: Option<&ModelSpec>) -> Self {
+    pub fn measure(
+        model: &Model,
+        params: &Params,
+        state: &State,
+        spec: Option<&ModelSpec>,
+    ) -> Self {
         let mut r = SteadyStateReport {
             speeds_rad_s: BTreeMap::new(),
             bearings: Vec::new(),
@@ -161,10 +166,10 @@ impl SteadyStateReport {
                 }
             };
             match e.kind() {
-                "bearing" | "support" => r.bearings.push(load(&output(model, id, state))),
-                "isolator" => r.isolators.push(load(&output(model, id, state))),
+                "bearing" | "support" => r.bearings.push(load(&output(model, params, id, state))),
+                "isolator" => r.isolators.push(load(&output(model, params, id, state))),
                 "gear_mesh" => {
-                    let o = output(model, id, state);
+                    let o = output(model, params, id, state);
                     r.meshes.push(MeshReport {
                         name: e.name().to_string(),
                         transmission_error_rad: get(&o, "transmission_error_rad"),
@@ -174,7 +179,7 @@ impl SteadyStateReport {
                     });
                 }
                 "coupling_joint" => {
-                    let o = output(model, id, state);
+                    let o = output(model, params, id, state);
                     let m = Misalignment {
                         dx_m: get(&o, "deflection_dx_m"),
                         dy_m: get(&o, "deflection_dy_m"),

@@ -37,10 +37,10 @@
 
 use crate::analyses::suspension;
 use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError};
-use crate::model::{Model, State};
-use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use crate::solvers::modal::{ModalMethod, ModalOptions, modes};
-use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::model::{Model, Params, State};
+use crate::solvers::linearize::{LinearError, LinearizeOptions};
+use crate::solvers::modal::{ModalMethod, ModalOptions};
+use crate::solvers::steady::SteadyOptions;
 use crate::spec::{ModelSpec, MountDampingSpec, MountSpec};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::Serialize;
@@ -529,15 +529,22 @@ pub fn suspension_comparison(
         .map_err(|e| model_err(e.to_string()))?
         .compile()
         .map_err(|e| model_err(e.to_string()))?;
+    let params = model.params();
     let mut state = State::initial(&model);
-    solve_steady(&model, &mut state, SteadyOptions::default()).map_err(|e| {
-        SuspensionFullError::Steady {
+    SteadyOptions::default()
+        .solve(&model, &params, &mut state)
+        .map_err(|e| SuspensionFullError::Steady {
             scenario: name.clone(),
             why: e.to_string(),
-        }
-    })?;
+        })?;
     let assembly = assembly_inertia(spec, &model, &state, &study.body)?;
-    compare_solved(spec, &layout, &assembly, Some((&model, &state)), study)
+    compare_solved(
+        spec,
+        &layout,
+        &assembly,
+        Some((&model, &params, &state)),
+        study,
+    )
 }
 
 /// [`suspension_comparison`] for a model already solved (`solved`: the compiled `spec`
@@ -547,7 +554,7 @@ pub fn compare_solved(
     spec: &ModelSpec,
     layout: &MountLayout,
     assembly: &AssemblyInertia,
-    solved: Option<(&Model, &State)>,
+    solved: Option<(&Model, &Params, &State)>,
     study: &SuspensionStudy,
 ) -> Result<SuspensionComparison, SuspensionFullError> {
     let name = spec.name.clone();
@@ -570,8 +577,8 @@ pub fn compare_solved(
         })
         .collect();
     let mut full = Vec::new();
-    if let (true, Some((model, state))) = (study.full_model, solved) {
-        full = full_modes(model, state, assembly, &coupled, &mm, study, &name)?;
+    if let (true, Some((model, params, state))) = (study.full_model, solved) {
+        full = full_modes(model, params, state, assembly, &coupled, &mm, study, &name)?;
     }
     Ok(SuspensionComparison {
         scenario: name,
@@ -583,8 +590,10 @@ pub fn compare_solved(
     })
 }
 
+#[allow(clippy::too_many_arguments)]
 fn full_modes(
     model: &Model,
+    params: &Params,
     state: &State,
     assembly: &AssemblyInertia,
     coupled: &[CoupledMode],
@@ -596,21 +605,19 @@ fn full_modes(
         scenario: name.into(),
         source: e,
     };
-    let lin = linearize(model, state, &LinearizeOptions::default()).map_err(lin_err)?;
+    let lin = LinearizeOptions::default()
+        .linearize(model, params, state)
+        .map_err(lin_err)?;
     // Undamped modes: the paper's frequencies are undamped natural frequencies, and the
     // isolator damping (1e-3 s) shifts them by under 0.1 % (zeta ~ pi f 1e-3).
-    let set = modes(
-        &lin,
-        &ModalOptions {
-            method: ModalMethod::Undamped,
-            // suspension modes sit below 10 x the highest 6x6 mode (the line stiffens the
-            // case tilts severalfold); energies are needed to find them
-            max_frequency_hz: Some(
-                10.0 * coupled.iter().map(|c| c.frequency_hz).fold(1.0, f64::max),
-            ),
-            ..ModalOptions::default()
-        },
-    )
+    let set = ModalOptions {
+        method: ModalMethod::Undamped,
+        // suspension modes sit below 10 x the highest 6x6 mode (the line stiffens the
+        // case tilts severalfold); energies are needed to find them
+        max_frequency_hz: Some(10.0 * coupled.iter().map(|c| c.frequency_hz).fold(1.0, f64::max)),
+        ..ModalOptions::default()
+    }
+    .modes(&lin)
     .map_err(lin_err)?;
     let case = lin.dof_index(&study.body, 0).map_err(lin_err)?;
     let case_pos = state.rigid[model.nodes()[model

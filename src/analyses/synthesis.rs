@@ -31,9 +31,9 @@ use crate::analyses::suspension_full::{
     AssemblyInertia, MountLayout, SuspensionFullError, SuspensionStudy, assembly_inertia,
     compare_solved, read_layout, with_design,
 };
-use crate::model::State;
+use crate::model::{Model, Params, State};
 use crate::reference::ReferenceGearbox;
-use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::solvers::steady::SteadyOptions;
 use crate::spec::{GROUND, JointSpec, ModelSpec};
 use serde::Serialize;
 use std::cell::RefCell;
@@ -244,7 +244,7 @@ pub fn hard_mounted(spec: &ModelSpec, body: &str) -> Result<ModelSpec, Suspensio
     Ok(s)
 }
 
-fn solve(spec: &ModelSpec) -> Result<(crate::model::Model, State), SuspensionFullError> {
+fn solve(spec: &ModelSpec) -> Result<(Model, Params, State), SuspensionFullError> {
     let model = spec
         .to_builder()
         .map_err(|e| SuspensionFullError::Model {
@@ -256,14 +256,15 @@ fn solve(spec: &ModelSpec) -> Result<(crate::model::Model, State), SuspensionFul
             scenario: spec.name.clone(),
             why: e.to_string(),
         })?;
+    let params = model.params();
     let mut state = State::initial(&model);
-    solve_steady(&model, &mut state, SteadyOptions::default()).map_err(|e| {
-        SuspensionFullError::Steady {
+    SteadyOptions::default()
+        .solve(&model, &params, &mut state)
+        .map_err(|e| SuspensionFullError::Steady {
             scenario: spec.name.clone(),
             why: e.to_string(),
-        }
-    })?;
-    Ok((model, state))
+        })?;
+    Ok((model, params, state))
 }
 
 /// Scaled variable in `[0, 1]` of design variable `i`.
@@ -319,8 +320,8 @@ impl Synthesis {
             )));
         }
         let layout = read_layout(spec, &opts.body)?;
-        let (hm, hs) = solve(hard)?;
-        let hr = SteadyStateReport::measure(&hm, &hs, Some(hard));
+        let (hm, hp, hs) = solve(hard)?;
+        let hr = SteadyStateReport::measure(&hm, &hp, &hs, Some(hard));
         let mut loads = Vec::new();
         for (b, vertical) in LOADS {
             let v = load_of(&hr, b, vertical)
@@ -337,7 +338,7 @@ impl Synthesis {
                 v,
             ));
         }
-        let (rm, rs) = solve(spec)?;
+        let (rm, _, rs) = solve(spec)?;
         let assembly = assembly_inertia(spec, &rm, &rs, &opts.body)?;
         Ok(Self {
             spec: spec.clone(),
@@ -383,8 +384,8 @@ impl Synthesis {
         number: usize,
     ) -> Result<Evaluation, SuspensionFullError> {
         let spec = with_design(&self.spec, &self.layout, d)?;
-        let (model, state) = solve(&spec)?;
-        let report = SteadyStateReport::measure(&model, &state, Some(&spec));
+        let (model, params, state) = solve(&spec)?;
+        let report = SteadyStateReport::measure(&model, &params, &state, Some(&spec));
         let mut cons = Vec::new();
         for c in &report.couplings {
             let Some(l) = spec
@@ -456,7 +457,7 @@ impl Synthesis {
             &spec,
             &layout,
             &self.assembly,
-            Some((&model, &state)),
+            Some((&model, &params, &state)),
             &study,
         )?;
         let freqs: Vec<f64> = match objective {

@@ -1,8 +1,9 @@
 //! Assembly of the global system from element contributions: generalized forces, constraint
-//! residuals and the iteration matrix in the model's fixed sparsity pattern. Nothing here
-//! allocates after [`Workspace::new`].
+//! residuals and the iteration matrix in the model's fixed sparsity pattern. The elements
+//! evaluated are the instances of the [`Params`] given (the model supplies the structure:
+//! layouts and pattern). Nothing here allocates after [`Workspace::new`].
 
-use crate::model::{Coefficients, ElementContext, ElementOutput, Model, State};
+use crate::model::{Coefficients, Element, ElementContext, ElementOutput, Model, Params, State};
 
 /// Scratch space for element evaluation, sized once per model.
 #[derive(Debug, Clone)]
@@ -39,6 +40,7 @@ pub struct JacobianRequest<'a> {
 /// Returns the index of the first element whose contribution is not finite, if any.
 pub fn assemble(
     model: &Model,
+    params: &Params,
     state: &State,
     ws: &mut Workspace,
     forces: &mut [f64],
@@ -57,7 +59,8 @@ pub fn assemble(
         .unwrap_or(Coefficients::STATIC);
     // The local force and residual buffers are zero on entry (Workspace::new) and are
     // zeroed again as they are scattered, instead of a fill before every element.
-    for (i, e) in model.elements().iter().enumerate() {
+    debug_assert!(params.belongs_to(model), "parameters of another model");
+    for (i, e) in params.elements().iter().enumerate() {
         let l = &model.layouts[i];
         let nl = l.n_local();
         evaluate_into(
@@ -95,11 +98,11 @@ pub fn assemble(
     if finite {
         return None;
     }
-    (0..model.elements().len())
+    (0..params.elements().len())
         .find(|&i| {
             let l = &model.layouts[i];
             let nl = l.n_local();
-            let e = model.elements()[i].as_ref();
+            let e = params.elements()[i].as_ref();
             let want_jac = jacobian.is_some();
             evaluate_into(model, state, ws, i, e, coeffs, want_jac, true);
             let bad = |v: &f64| !v.is_finite();
@@ -124,7 +127,7 @@ fn evaluate_into(
     state: &State,
     ws: &mut Workspace,
     i: usize,
-    e: &dyn crate::model::Element,
+    e: &dyn Element,
     coeffs: Coefficients,
     want_jac: bool,
     zero: bool,

@@ -8,7 +8,7 @@ use super::modes::{linear_model, positive};
 use super::{CliError, print_json};
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
+use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -90,7 +90,8 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
         ExcitationOrder::harmonic(&body, 2.0),
     ];
     let t0 = std::time::Instant::now();
-    let d = campbell(&model, &state, &opts)
+    let d = opts
+        .run(&model, &model.params(), &state)
         .map_err(|e| CliError::Solve(format!("{}: Campbell diagram failed: {e}", sc.file)))?;
     let wall = t0.elapsed().as_secs_f64();
     let mut files = Vec::new();

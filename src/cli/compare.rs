@@ -312,7 +312,7 @@ fn suspension(
         &sc.spec,
         &layout,
         &asm,
-        Some((model, state)),
+        Some((model, &model.params(), state)),
         &SuspensionStudy::default(),
     )
     .map(Some)

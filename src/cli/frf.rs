@@ -12,9 +12,7 @@ use super::{CliError, print_json};
 use driveline::elements::loads::LoadFrame;
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::solvers::frequency_response::{
-    FrfOptions, HarmonicLoad, Response, frequency_response, linear_grid,
-};
+use driveline::solvers::frequency_response::{FrfOptions, HarmonicLoad, Response, linear_grid};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -129,7 +127,8 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
     }
     let freqs = linear_grid(from, to, n);
     let t0 = std::time::Instant::now();
-    let r = frequency_response(&model, &lin, &[l], &rs, &freqs, &FrfOptions::default())
+    let r = FrfOptions::default()
+        .response(&model, &lin, &[l], &rs, &freqs)
         .map_err(|e| CliError::Solve(format!("{}: frequency response failed: {e}", sc.file)))?;
     let wall = t0.elapsed().as_secs_f64();
     let mut files = Vec::new();

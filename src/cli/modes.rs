@@ -10,8 +10,8 @@ use driveline::analyses::suspension_full::{
 };
 use driveline::io::scenario::Scenario;
 use driveline::model::{Model, State};
-use driveline::solvers::linearize::{LinearModel, LinearizeOptions, linearize};
-use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeSet, modes};
+use driveline::solvers::linearize::{LinearModel, LinearizeOptions};
+use driveline::solvers::modal::{ModalMethod, ModalOptions, ModeSet};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -50,7 +50,8 @@ pub(crate) fn linear_model(
     } else {
         super::steady::solve(sc, &model)?.2
     };
-    let lin = linearize(&model, &state, &LinearizeOptions::default())
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &state)
         .map_err(|e| CliError::Solve(format!("{}: linearisation failed: {e}", sc.file)))?;
     Ok((model, state, lin))
 }
@@ -104,7 +105,8 @@ pub fn execute(a: &ModesArgs) -> Result<(), CliError> {
         max_frequency_hz: a.below,
         ..ModalOptions::default()
     };
-    let set = modes(&lin, &opts)
+    let set = opts
+        .modes(&lin)
         .map_err(|e| CliError::Solve(format!("{}: modes failed: {e}", sc.file)))?;
     // the suspension side by side, when the scenario has the paper's layout
     let suspension = match read_layout(&sc.spec, "case") {
@@ -116,7 +118,7 @@ pub fn execute(a: &ModesArgs) -> Result<(), CliError> {
                     &sc.spec,
                     &layout,
                     &asm,
-                    Some((&model, &state)),
+                    Some((&model, &model.params(), &state)),
                     &SuspensionStudy::default(),
                 )
                 .map_err(|e| CliError::Solve(format!("{}: suspension modes: {e}", sc.file)))?,

@@ -40,7 +40,7 @@ fn final_state(model: &Model, state: &State) -> Value {
             continue;
         }
         let outs: Map<String, Value> = model
-            .element_outputs(ElementId(i), state)
+            .element_outputs(&model.params(), ElementId(i), state)
             .into_iter()
             .map(|o| (o.name, json!(o.value)))
             .collect();
@@ -64,7 +64,7 @@ fn element_outputs(model: &Model, state: &State) -> Value {
         if e.kind() == "body" {
             continue;
         }
-        let outs = model.element_outputs(ElementId(i), state);
+        let outs = model.element_outputs(&model.params(), ElementId(i), state);
         if outs.is_empty() {
             continue;
         }

@@ -5,7 +5,7 @@ use super::{CliError, print_json};
 use driveline::analyses::report::SteadyStateReport;
 use driveline::io::scenario::Scenario;
 use driveline::model::{Model, State};
-use driveline::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
+use driveline::solvers::steady::{SteadyOptions, SteadyReport};
 use serde_json::json;
 
 /// Arguments of `steady`.
@@ -84,11 +84,12 @@ pub fn solve(
         opts.abs_tol = tol;
         opts.speed_tol = tol;
     }
-    let rep = solve_steady(&model, &mut state, opts)
+    let rep = opts
+        .solve(&model, &model.params(), &mut state)
         .map_err(|e| CliError::Solve(format!("{}: steady state failed: {e}", sc.file)))?;
     let wall = t0.elapsed().as_secs_f64();
     Ok((
-        SteadyStateReport::measure(&model, &state, Some(&sc.spec)),
+        SteadyStateReport::measure(&model, &model.params(), &state, Some(&sc.spec)),
         rep,
         state,
         wall,

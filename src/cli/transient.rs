@@ -5,7 +5,7 @@ use driveline::analyses::report::SteadyStateReport;
 use driveline::io::atomic::write_atomic;
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
-use driveline::model::{Model, Observer, State};
+use driveline::model::{Model, Observer, Params, State};
 use driveline::solvers::sensors::{Recorder, SensorSpec};
 use driveline::solvers::settle::{SettleMonitor, SettleOptions};
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions, TransientStats};
@@ -116,9 +116,10 @@ pub fn integrate(
     } else {
         State::initial(model)
     };
-    let mut ga = GeneralizedAlpha::new(model, opts).map_err(solve)?;
+    let params = model.params();
+    let mut ga = GeneralizedAlpha::new(model, &params, opts).map_err(solve)?;
     ga.initialize(&mut state).map_err(solve)?;
-    rec.record(model, &state);
+    rec.record(model, &params, &state);
     let n_steps = (end / an.step).ceil() as u64;
     let bar = if quiet {
         ProgressBar::hidden()
@@ -136,8 +137,8 @@ pub fn integrate(
     let mut count = 0u64;
     let mut samples: Vec<SteadyStateReport> = Vec::new();
     let spec = &sc.spec;
-    let mut observer = |m: &Model, s: &State| {
-        rec.observe(m, s);
+    let mut observer = |m: &Model, p: &Params, s: &State| {
+        rec.observe(m, p, s);
         count += 1;
         if count.is_multiple_of(stride) {
             bar.set_position(count);
@@ -145,9 +146,9 @@ pub fn integrate(
         match monitor.as_mut() {
             None => true,
             Some(mon) => {
-                let go_on = mon.observe(m, s);
+                let go_on = mon.observe(m, p, s);
                 if mon.settled_at().is_some() && count.is_multiple_of(report_every) {
-                    samples.push(SteadyStateReport::measure(m, s, Some(spec)));
+                    samples.push(SteadyStateReport::measure(m, p, s, Some(spec)));
                 }
                 go_on
             }
@@ -156,7 +157,7 @@ pub fn integrate(
     let stats = ga.run(&mut state, end, &mut observer).map_err(solve)?;
     bar.finish_and_clear();
     if rec.time.last().is_none_or(|t| *t < state.t) {
-        rec.record(model, &state);
+        rec.record(model, &params, &state);
     }
     let settled_at = monitor.as_ref().and_then(|m| m.settled_at());
     let speed_drift = speed_drift(&samples);
@@ -166,7 +167,7 @@ pub fn integrate(
         recorder: rec,
         settled_at,
         averaged: SteadyStateReport::mean(&samples, Some(&sc.spec)),
-        last: SteadyStateReport::measure(model, &state, Some(&sc.spec)),
+        last: SteadyStateReport::measure(model, &model.params(), &state, Some(&sc.spec)),
         state,
         stats,
         wall_s: t0.elapsed().as_secs_f64(),

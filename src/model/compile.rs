@@ -10,6 +10,7 @@ use crate::model::nodes::{Node, NodeInit, NodeKind};
 use crate::model::{Coefficients, Element, ElementContext, ElementOutput, State};
 use nalgebra::{Isometry3, Matrix3, Translation3};
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 
 /// Largest allowed constraint residual in the initial configuration (m or rad).
 const ASSEMBLY_TOLERANCE: f64 = 1e-6;
@@ -204,9 +205,9 @@ impl ModelBuilder {
         }
 
         // --- elements: bodies' inertia first, then the user's ---
-        let mut elements: Vec<Box<dyn Element>> = Vec::new();
+        let mut elements: Vec<Arc<dyn Element>> = Vec::new();
         for b in &bodies {
-            elements.push(Box::new(BodyElement::new(
+            elements.push(Arc::new(BodyElement::new(
                 &b.name, &b.name, b.mass, b.inertia,
             )));
         }
@@ -224,7 +225,7 @@ impl ModelBuilder {
                     kind: e.kind(),
                     reason,
                 })?;
-            elements.push(e);
+            elements.push(Arc::from(e));
         }
 
         // --- layouts ---
@@ -346,6 +347,7 @@ impl ModelBuilder {
         }
 
         let model = Model {
+            tag: super::params::next_tag(),
             nodes,
             bodies: infos,
             markers,

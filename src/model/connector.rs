@@ -25,7 +25,8 @@
 //! }
 //! ```
 
-use super::{Connectivity, Element, ElementContext, ElementOutput, Output};
+use super::params::ParamInfo;
+use super::{Connectivity, Element, ElementContext, ElementOutput, Output, Role};
 use crate::math::{Dual, Quat, Real};
 use nalgebra::{Matrix3, Vector3};
 
@@ -242,6 +243,25 @@ pub trait Connector: Send + Sync + std::fmt::Debug + 'static {
     fn name(&self) -> &str;
     /// Kind label, e.g. `"bushing"`.
     fn kind(&self) -> &'static str;
+    /// What it is in the train.
+    fn role(&self) -> Role {
+        Role::Other
+    }
+    /// Numeric parameters (see [`Element::params`]).
+    fn params(&self) -> &[ParamInfo] {
+        &[]
+    }
+    /// The value of parameter `index`.
+    fn param(&self, _index: usize) -> f64 {
+        f64::NAN
+    }
+    /// A copy with parameter `index` set to `value` (see [`Element::with_param`]).
+    fn with_param(&self, _index: usize, _value: f64) -> Option<Self>
+    where
+        Self: Sized,
+    {
+        None
+    }
     /// Marker names, in the order `eval` indexes them.
     fn markers(&self) -> Vec<String>;
     /// Linear coordinates it touches: `(node, first, count)`; groups follow the marker nodes.
@@ -416,6 +436,20 @@ impl<C: Connector> Element for AutoDiff<C> {
     }
     fn kind(&self) -> &'static str {
         self.0.kind()
+    }
+    fn role(&self) -> Role {
+        self.0.role()
+    }
+    fn params(&self) -> &[ParamInfo] {
+        self.0.params()
+    }
+    fn param(&self, index: usize) -> f64 {
+        self.0.param(index)
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Box<dyn Element>> {
+        self.0
+            .with_param(index, value)
+            .map(|c| Box::new(AutoDiff(c)) as Box<dyn Element>)
     }
     fn connectivity(&self) -> Connectivity {
         Connectivity {

@@ -18,6 +18,7 @@
 //! `B = dPhi/dq` and perturbations of a rigid node's pose are `(dx, dtheta)` with
 //! `R -> exp(dtheta^) R` (spatial, left).
 
+use crate::model::params::ParamInfo;
 use crate::model::{ElementLayout, Model, NodeId, State};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
@@ -292,6 +293,36 @@ impl Output {
     }
 }
 
+/// What an element is in a train. Reports and analyses select elements by role, never by
+/// name or kind label.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[non_exhaustive]
+pub enum Role {
+    /// Inertia and gravity of a rigid body.
+    Body,
+    /// A bearing carrying a rotating body (linear, Hertzian, or a shaft-line support).
+    Bearing,
+    /// A mount between ground and a suspended body (isolator, chock, hard mount).
+    Mount,
+    /// A shaft coupling or coupling joint.
+    Coupling,
+    /// A gear mesh.
+    Mesh,
+    /// A shaft: quill shaft, torsional spring between bodies.
+    Shaft,
+    /// A flexible body (superelement).
+    Flexible,
+    /// An ideal joint (fixed, revolute) or a flexible body's interface joint.
+    Joint,
+    /// A prescribed motion.
+    Prescribed,
+    /// A load: constant, speed-dependent or user-defined.
+    Load,
+    /// Anything else (a user's element that does not say).
+    Other,
+}
+
 /// The one extension point: anything that carries equations.
 pub trait Element: Send + Sync + std::fmt::Debug {
     /// The element's name (unique in the model).
@@ -299,6 +330,28 @@ pub trait Element: Send + Sync + std::fmt::Debug {
 
     /// A short kind label for reports and errors, e.g. `"bushing"`.
     fn kind(&self) -> &'static str;
+
+    /// What it is in the train.
+    fn role(&self) -> Role {
+        Role::Other
+    }
+
+    /// The numeric parameters it exposes to the parameter path
+    /// ([`Params`](crate::model::Params)), named as the scenario's attributes.
+    fn params(&self) -> &[ParamInfo] {
+        &[]
+    }
+
+    /// The value of parameter `index` (an index into [`Element::params`]).
+    fn param(&self, _index: usize) -> f64 {
+        f64::NAN
+    }
+
+    /// A copy with parameter `index` set to `value` (already checked against the
+    /// parameter's rule; the copy is validated next), or `None` if it cannot be set.
+    fn with_param(&self, _index: usize, _value: f64) -> Option<Box<dyn Element>> {
+        None
+    }
 
     /// What it attaches to.
     fn connectivity(&self) -> Connectivity;

@@ -11,21 +11,24 @@ pub mod element;
 pub mod ids;
 pub mod nodes;
 pub mod observer;
+pub mod params;
 pub mod retract;
 pub mod state;
 
 pub use builder::{Marker, ModelBuilder, RigidBody};
 pub use element::{
     Coefficients, Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output,
-    RigidNodeState,
+    RigidNodeState, Role,
 };
 pub use ids::{ElementId, MarkerId, NodeId};
 pub use observer::Observer;
+pub use params::{ParamError, ParamId, ParamInfo, Params, Rule};
 pub use state::{RigidPose, State};
 
 use crate::math::sparse::SparsePattern;
 use nalgebra::{Isometry3, Matrix3, Vector3};
 use nodes::{Node, RIGID_DOF_NAMES};
+use std::sync::Arc;
 
 /// A frame on a node (or on ground when `node` is `None`).
 #[derive(Clone, Debug)]
@@ -99,10 +102,11 @@ impl ElementLayout {
 /// An immutable, compiled model. Solvers are functions of `(&Model, &mut State)`.
 #[derive(Debug)]
 pub struct Model {
+    pub(crate) tag: u64,
     pub(crate) nodes: Vec<Node>,
     pub(crate) bodies: Vec<BodyInfo>,
     pub(crate) markers: Vec<MarkerInfo>,
-    pub(crate) elements: Vec<Box<dyn Element>>,
+    pub(crate) elements: Vec<Arc<dyn Element>>,
     pub(crate) layouts: Vec<ElementLayout>,
     pub(crate) gravity: Vector3<f64>,
     pub(crate) n_dof: usize,
@@ -125,8 +129,10 @@ impl Model {
     pub fn markers(&self) -> &[MarkerInfo] {
         &self.markers
     }
-    /// Elements (bodies' inertia elements included).
-    pub fn elements(&self) -> &[Box<dyn Element>] {
+    /// Elements as compiled (bodies' inertia elements included): their structure, and the
+    /// default values of their parameters. Solvers evaluate the instances of a
+    /// [`Params`] instead.
+    pub fn elements(&self) -> &[Arc<dyn Element>] {
         &self.elements
     }
     /// Layout of element `id`.
@@ -194,15 +200,21 @@ impl Model {
         ElementContext::new(self, &self.layouts[id.0], state)
     }
 
-    /// Named outputs of element `id` at `state`.
-    pub fn element_outputs(&self, id: ElementId, state: &State) -> Vec<Output> {
-        self.elements[id.0].outputs(&self.context(id, state))
+    /// Named outputs of element `id` at `state`, with the parameters `params`.
+    pub fn element_outputs(&self, params: &Params, id: ElementId, state: &State) -> Vec<Output> {
+        params.element(id).outputs(&self.context(id, state))
     }
 
     /// One named output of an element (`None` if either is unknown).
-    pub fn element_output(&self, element: &str, quantity: &str, state: &State) -> Option<f64> {
+    pub fn element_output(
+        &self,
+        params: &Params,
+        element: &str,
+        quantity: &str,
+        state: &State,
+    ) -> Option<f64> {
         let id = self.element_id(element)?;
-        self.element_outputs(id, state)
+        self.element_outputs(params, id, state)
             .into_iter()
             .find(|o| o.name == quantity)
             .map(|o| o.value)
@@ -233,18 +245,20 @@ impl Model {
         format!("unknown {i}")
     }
 
-    /// Initialise element memory of `state` at its configuration.
+    /// Initialise element memory of `state` at its configuration. Memory is geometric (free
+    /// configurations, unwrapped angles): the compiled elements initialise it, whatever the
+    /// parameters.
     pub fn init_memory(&self, state: &mut State) {
-        self.update_memory(state, true);
+        self.update_memory(&self.elements, state, true);
     }
 
-    /// Commit element memory after an accepted step.
-    pub fn commit_memory(&self, state: &mut State) {
-        self.update_memory(state, false);
+    /// Commit element memory after an accepted step, with the parameters `params`.
+    pub fn commit_memory(&self, params: &Params, state: &mut State) {
+        self.update_memory(params.elements(), state, false);
     }
 
-    fn update_memory(&self, state: &mut State, init: bool) {
-        for (i, e) in self.elements.iter().enumerate() {
+    fn update_memory(&self, elements: &[Arc<dyn Element>], state: &mut State, init: bool) {
+        for (i, e) in elements.iter().enumerate() {
             let l = &self.layouts[i];
             if l.mem_len == 0 {
                 continue;

@@ -29,8 +29,8 @@
 //! # Example: the gear pair from rest to twice its steady speed
 //! ```
 //! use driveline::reference::GearPair;
-//! use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder, campbell};
-//! use driveline::solvers::steady::{SteadyOptions, solve_steady};
+//! use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
+//! use driveline::solvers::steady::{SteadyOptions};
 //! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
@@ -49,9 +49,9 @@
 //! assert!(json.contains("\"1x pinion\""));
 //! ```
 
-use crate::model::{Model, State};
+use crate::model::{Model, Params, State};
 use crate::solvers::linearize::{LinearError, LinearizeOptions, linearize};
-use crate::solvers::modal::{ModalOptions, ModeSet, MotionKind, Whirl, mat_vec, modes};
+use crate::solvers::modal::{ModalOptions, ModeSet, MotionKind, Whirl, mat_vec};
 use faer::Mat;
 use nalgebra::Complex;
 use rayon::prelude::*;
@@ -268,6 +268,7 @@ pub fn scaled_state(base: &State, s: f64) -> State {
 /// (the same at every speed: the configuration is frozen).
 pub fn sweep_modes(
     model: &Model,
+    params: &Params,
     base: &State,
     scales: &[f64],
     lin_opts: &LinearizeOptions,
@@ -278,6 +279,7 @@ pub fn sweep_modes(
     let mut mass = None;
     sweep(
         model,
+        params,
         base,
         scales,
         lin_opts,
@@ -300,6 +302,7 @@ pub fn sweep_modes(
 #[allow(clippy::too_many_arguments)]
 fn sweep(
     model: &Model,
+    params: &Params,
     base: &State,
     scales: &[f64],
     lin_opts: &LinearizeOptions,
@@ -314,8 +317,8 @@ fn sweep(
     };
     let one = |&s: &f64| -> Result<(ModeSet, Mat<f64>), LinearError> {
         let st = scaled_state(base, s);
-        let lin = linearize(model, &st, lin_opts)?;
-        let mut set = modes(&lin, &modal)?;
+        let lin = linearize(model, params, &st, lin_opts)?;
+        let mut set = modal.modes(&lin)?;
         if strip {
             set.modes.iter_mut().for_each(|m| m.shape = Vec::new());
         }
@@ -339,9 +342,21 @@ fn sweep(
     Ok(())
 }
 
-/// The Campbell diagram of `model` about `base` (see the module docs).
-pub fn campbell(
+impl CampbellOptions {
+    /// The Campbell diagram of `model` with `params` about `base` (see the module docs).
+    pub fn run(
+        &self,
+        model: &Model,
+        params: &Params,
+        base: &State,
+    ) -> Result<CampbellDiagram, LinearError> {
+        campbell(model, params, base, self)
+    }
+}
+
+fn campbell(
     model: &Model,
+    params: &Params,
     base: &State,
     opts: &CampbellOptions,
 ) -> Result<CampbellDiagram, LinearError> {
@@ -390,6 +405,7 @@ pub fn campbell(
     let mut overdamped_modes = Vec::with_capacity(scales.len());
     sweep(
         model,
+        params,
         base,
         &scales,
         &opts.linearize,

@@ -28,9 +28,9 @@
 //! use driveline::elements::loads::LoadFrame;
 //! use driveline::reference::GearPair;
 //! use driveline::solvers::frequency_response::{
-//!     FrfOptions, HarmonicLoad, Response, frequency_response, linear_grid,
+//!     FrfOptions, HarmonicLoad, Response, linear_grid,
 //! };
-//! use driveline::solvers::linearize::{LinearizeOptions, linearize};
+//! use driveline::solvers::linearize::{LinearizeOptions};
 //! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
@@ -384,8 +384,9 @@ fn response_gradient(
                         hint: String::new(),
                     })?;
                 let state = lin.state();
+                let params = lin.params();
                 let names: Vec<String> = model
-                    .element_outputs(id, state)
+                    .element_outputs(params, id, state)
                     .into_iter()
                     .map(|o| o.name)
                     .collect();
@@ -396,7 +397,7 @@ fn response_gradient(
                         hint: format!(" (available: {})", names.join(", ")),
                     }
                 })?;
-                let value = |s: &crate::model::State| model.element_outputs(id, s)[k].value;
+                let value = |s: &crate::model::State| model.element_outputs(params, id, s)[k].value;
                 let layout = model.layout(id);
                 let mut dq = vec![0.0; n];
                 let mut sp = state.clone();
@@ -427,8 +428,22 @@ fn response_gradient(
     Ok((name, gq, gv))
 }
 
-/// Frequency response of `responses` to `loads` (acting together) at `frequencies_hz`.
-pub fn frequency_response(
+impl FrfOptions {
+    /// Frequency response of `responses` to `loads` (acting together) at `frequencies_hz`,
+    /// about the linearisation `lin` of `model`.
+    pub fn response(
+        &self,
+        model: &Model,
+        lin: &LinearModel,
+        loads: &[HarmonicLoad],
+        responses: &[Response],
+        frequencies_hz: &[f64],
+    ) -> Result<FrequencyResponse, LinearError> {
+        frequency_response(model, lin, loads, responses, frequencies_hz, self)
+    }
+}
+
+fn frequency_response(
     model: &Model,
     lin: &LinearModel,
     loads: &[HarmonicLoad],

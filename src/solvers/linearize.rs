@@ -40,7 +40,7 @@
 //! # Example: the gear pair at its steady state
 //! ```
 //! use driveline::reference::GearPair;
-//! use driveline::solvers::linearize::{LinearizeOptions, linearize_steady};
+//! use driveline::solvers::linearize::{LinearizeOptions};
 //! use driveline::solvers::steady::SteadyOptions;
 //! use driveline::model::State;
 //!
@@ -61,8 +61,8 @@
 use crate::error::SolveError;
 use crate::math::sparse::SparsePattern;
 use crate::model::nodes::NodeKind;
-use crate::model::{Coefficients, ElementId, ElementOutput, Model, State};
-use crate::solvers::steady::{SteadyOptions, SteadyReport, solve_steady};
+use crate::model::{Coefficients, ElementId, ElementOutput, Model, Params, State};
+use crate::solvers::steady::{SteadyOptions, SteadyReport};
 use faer::Mat;
 use nalgebra::{Matrix3, Vector3};
 
@@ -220,14 +220,42 @@ pub struct LinearModel {
     elements: Vec<ElementBlocks>,
     pattern: SparsePattern,
     state: State,
+    params: Params,
     residual_force: f64,
     residual_constraint: f64,
 }
 
-/// Linearise `model` about `state` (any state: equilibrium or not; its velocities define
-/// the spin of every node, its multipliers the constraint forces).
-pub fn linearize(
+impl LinearizeOptions {
+    /// Linearise `model` with `params` about `state` (any state: equilibrium or not; its
+    /// velocities define the spin of every node, its multipliers the constraint forces).
+    pub fn linearize(
+        &self,
+        model: &Model,
+        params: &Params,
+        state: &State,
+    ) -> Result<LinearModel, LinearError> {
+        linearize(model, params, state, self)
+    }
+
+    /// Solve the direct steady state from `guess` (the nominal speed pattern, see
+    /// [`SteadyOptions::solve`]) and linearise about it: the default linearisation point.
+    pub fn at_steady_state(
+        &self,
+        model: &Model,
+        params: &Params,
+        guess: &State,
+        steady: &SteadyOptions,
+    ) -> Result<(LinearModel, SteadyReport), LinearError> {
+        check_state(model, guess)?;
+        let mut s = guess.clone();
+        let report = steady.solve(model, params, &mut s)?;
+        Ok((linearize(model, params, &s, self)?, report))
+    }
+}
+
+pub(crate) fn linearize(
     model: &Model,
+    params: &Params,
     state: &State,
     opts: &LinearizeOptions,
 ) -> Result<LinearModel, LinearError> {
@@ -264,7 +292,7 @@ pub fn linearize(
         unit(0.0, 0.0, 1.0, 0.0),
         unit(0.0, 0.0, 0.0, 1.0),
     ];
-    for (i, e) in model.elements().iter().enumerate() {
+    for (i, e) in params.elements().iter().enumerate() {
         let id = ElementId(i);
         let l = model.layout(id);
         let (nd, nl) = (l.n_dof, l.n_local());
@@ -373,6 +401,7 @@ pub fn linearize(
         elements,
         pattern: model.pattern().clone(),
         state: state.clone(),
+        params: params.clone(),
         residual_force: forces.iter().fold(0.0, |a: f64, f| a.max(f.abs())),
         residual_constraint: residuals.iter().fold(0.0, |a: f64, f| a.max(f.abs())),
     };
@@ -382,20 +411,6 @@ pub fn linearize(
     lin.reduced_damping = lin.project(&ce);
     lin.reduced_stiffness = lin.project(&ke);
     Ok(lin)
-}
-
-/// Solve the direct steady state from `guess` (the nominal speed pattern, see
-/// [`solve_steady`]) and linearise about it: the default linearisation point.
-pub fn linearize_steady(
-    model: &Model,
-    guess: &State,
-    steady: &SteadyOptions,
-    opts: &LinearizeOptions,
-) -> Result<(LinearModel, SteadyReport), LinearError> {
-    check_state(model, guess)?;
-    let mut s = guess.clone();
-    let report = solve_steady(model, &mut s, *steady)?;
-    Ok((linearize(model, &s, opts)?, report))
 }
 
 pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), LinearError> {
@@ -625,6 +640,11 @@ impl LinearModel {
     /// The reference state.
     pub fn state(&self) -> &State {
         &self.state
+    }
+
+    /// The parameters it was linearised with.
+    pub fn params(&self) -> &Params {
+        &self.params
     }
     /// Largest generalized force at the reference (N or N m): zero at an equilibrium
     /// (a static or steady state); a linearisation about a non-equilibrium state is a

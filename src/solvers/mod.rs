@@ -13,6 +13,7 @@ mod diagnose;
 pub mod frequency_response;
 pub mod linearize;
 pub mod modal;
+mod newton;
 pub mod periodic;
 pub mod sensors;
 pub mod settle;

@@ -29,8 +29,8 @@
 //! # Example: all modes of the gear pair at rest
 //! ```
 //! use driveline::reference::GearPair;
-//! use driveline::solvers::linearize::{LinearizeOptions, linearize};
-//! use driveline::solvers::modal::{ModalOptions, modes};
+//! use driveline::solvers::linearize::{LinearizeOptions};
+//! use driveline::solvers::modal::{ModalOptions};
 //! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
@@ -292,8 +292,14 @@ impl ModeSet {
     }
 }
 
-/// Modes of `lin` by the method in `opts` (see the module docs).
-pub fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearError> {
+impl ModalOptions {
+    /// Modes of `lin` by the method of these options (see the module docs).
+    pub fn modes(&self, lin: &LinearModel) -> Result<ModeSet, LinearError> {
+        modes(lin, self)
+    }
+}
+
+pub(crate) fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearError> {
     check_options(opts)?;
     let method = match opts.method {
         ModalMethod::Auto if lin.is_undamped() => ModalMethod::Undamped,
@@ -331,28 +337,6 @@ pub fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearEr
         dof_names: lin.dof_names().to_vec(),
         modes: out,
     })
-}
-
-/// Undamped modes (damping and gyroscopic terms ignored).
-pub fn undamped_modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearError> {
-    modes(
-        lin,
-        &ModalOptions {
-            method: ModalMethod::Undamped,
-            ..opts.clone()
-        },
-    )
-}
-
-/// Damped (complex) modes of the first-order system.
-pub fn damped_modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearError> {
-    modes(
-        lin,
-        &ModalOptions {
-            method: ModalMethod::Damped,
-            ..opts.clone()
-        },
-    )
 }
 
 fn check_options(opts: &ModalOptions) -> Result<(), LinearError> {

@@ -41,7 +41,7 @@
 //! step does not reduce the residual. Every shot starts a fresh integrator, so results do
 //! not depend on the order or the thread the columns ran on.
 //!
-//! The starting point is the direct stationary steady state ([`solve_steady`], with the
+//! The starting point is the direct stationary steady state ([`SteadyOptions::solve`], with the
 //! mesh stiffness frozen at the start angle) followed by a few periods of integration.
 //!
 //! # Why shooting rather than harmonic balance
@@ -73,7 +73,7 @@
 //! use driveline::elements::gear_mesh::MeshHarmonic;
 //! use driveline::reference::GearPair;
 //! use driveline::solvers::sensors::SensorSpec;
-//! use driveline::solvers::periodic::{Cycle, PeriodicOptions, periodic_steady_state};
+//! use driveline::solvers::periodic::{Cycle, PeriodicOptions};
 //! use driveline::model::State;
 //!
 //! // the gear-pair benchmark with a 10 % first-harmonic mesh-stiffness variation, z_1 = 25
@@ -101,9 +101,9 @@ use crate::error::SolveError;
 use crate::math::rotation::orthogonal_unit;
 use crate::model::nodes::NodeKind;
 use crate::model::retract::retract;
-use crate::model::{Model, State};
+use crate::model::{Model, Params, State};
 use crate::solvers::sensors::{Recorder, SensorSpec};
-use crate::solvers::steady::{SteadyOptions, solve_steady};
+use crate::solvers::steady::SteadyOptions;
 use crate::solvers::transient::{GeneralizedAlpha, TransientOptions};
 use nalgebra::{Complex, DMatrix, DVector, UnitQuaternion, Vector3};
 use rayon::prelude::*;
@@ -379,6 +379,7 @@ struct Phase {
 
 struct Shooter<'m> {
     model: &'m Model,
+    params: &'m Params,
     reference: State,
     n: usize,
     steps: usize,
@@ -471,18 +472,18 @@ impl Shooter<'_> {
             adaptive: None,
             ..self.topts
         };
-        let mut ga = GeneralizedAlpha::new(self.model, topts)?;
+        let mut ga = GeneralizedAlpha::new(self.model, self.params, topts)?;
         let start = self.start(z, &mut ga)?;
         let mut s = start.clone();
         let t0 = s.t;
         if let Some(r) = rec.as_deref_mut() {
-            r.record(self.model, &s);
+            r.record(self.model, self.params, &s);
         }
         for k in 0..self.steps {
             ga.step(&mut s, h)?;
             s.t = t0 + (k + 1) as f64 * h;
             if let Some(r) = rec.as_deref_mut() {
-                r.record(self.model, &s);
+                r.record(self.model, self.params, &s);
             }
         }
         let n = self.n;
@@ -626,10 +627,11 @@ fn axisymmetric(j: &nalgebra::Matrix3<f64>, e: &Vector3<f64>) -> bool {
         && b1.dot(&(j * b2)).abs() <= tol
 }
 
-/// Find the periodic steady state over `cycle` and record `channels` over one period.
+/// Find the periodic steady state over `cycle` and record `channels` over one period
+/// ([`PeriodicOptions::solve`]).
 ///
 /// `state` holds the initial guess: the train at its nominal speeds (their pattern fixes
-/// the speed ratios), as for [`solve_steady`]. On success it holds the consistent state at
+/// the speed ratios), as for [`SteadyOptions::solve`]. On success it holds the consistent state at
 /// the start of the period, including the integrator's acceleration variable: continue
 /// the orbit with [`GeneralizedAlpha::step`] at `period / steps_per_period` without calling
 /// `initialize` (which would reset that variable).
@@ -638,8 +640,24 @@ fn axisymmetric(j: &nalgebra::Matrix3<f64>, e: &Vector3<f64>) -> bool {
 /// [`SolveError::SteadyStateNotFound`] naming the equations that stay non-periodic, a
 /// reference body that does not spin, or a spinning body that is not axisymmetric; the
 /// integrator's own errors if a shot fails.
-pub fn periodic_steady_state(
+impl PeriodicOptions {
+    /// The periodic steady state of `model` with `params` (see
+    /// [`periodic_steady_state`]).
+    pub fn solve(
+        &self,
+        model: &Model,
+        params: &Params,
+        state: &mut State,
+        cycle: &Cycle,
+        channels: &[SensorSpec],
+    ) -> Result<PeriodicSolution, SolveError> {
+        periodic_steady_state(model, params, state, cycle, channels, *self)
+    }
+}
+
+fn periodic_steady_state(
     model: &Model,
+    params: &Params,
     state: &mut State,
     cycle: &Cycle,
     channels: &[SensorSpec],
@@ -665,7 +683,7 @@ pub fn periodic_steady_state(
     // 1. stationary start (speeds, speed ratios, mean deflections)
     let moving = state.v.iter().any(|v| *v != 0.0);
     if opts.steady_start && moving {
-        solve_steady(model, state, SteadyOptions::default()).map_err(|e| {
+        SteadyOptions::default().solve(model, params, state).map_err(|e| {
             not_found(format!(
                 "no stationary starting point (direct steady state with the mesh stiffness at the start angle): {e}"
             ))
@@ -791,7 +809,7 @@ pub fn periodic_steady_state(
         ..opts.transient
     };
     if opts.warmup_periods > 0 {
-        let mut ga = GeneralizedAlpha::new(model, topts)?;
+        let mut ga = GeneralizedAlpha::new(model, params, topts)?;
         ga.initialize(state)?;
         let h = period0 / nsteps as f64;
         let t0 = state.t;
@@ -841,6 +859,7 @@ pub fn periodic_steady_state(
     }
     let shooter = Shooter {
         model,
+        params,
         reference: state.clone(),
         n,
         steps: nsteps,

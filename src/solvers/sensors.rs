@@ -1,7 +1,7 @@
 //! Sensors observe a running solve; a [`Recorder`] samples them into time histories.
 
 use crate::model::connector::relative_twist_f64;
-use crate::model::{ElementId, MarkerId, Model, NodeId, Observer, State};
+use crate::model::{ElementId, MarkerId, Model, NodeId, Observer, Params, State};
 use nalgebra::Vector3;
 
 /// What a sensor measures.
@@ -120,8 +120,9 @@ impl Recorder {
                         .element_id(element)
                         .ok_or_else(|| err(format!("no element '{element}'")))?;
                     let st = State::initial(model);
-                    if !model
-                        .element_outputs(id, &st)
+                    // the outputs an element has are structure, whatever its parameters
+                    if !model.elements()[id.0]
+                        .outputs(&model.context(id, &st))
                         .iter()
                         .any(|o| &o.name == quantity)
                     {
@@ -150,7 +151,7 @@ impl Recorder {
         };
         // spin sensors start unwrapped at the initial configuration
         let st = State::initial(model);
-        rec.measure(model, &st);
+        rec.measure(model, &model.params(), &st);
         Ok(rec)
     }
 
@@ -180,8 +181,9 @@ impl Recorder {
             .map(|i| self.values[i].as_slice())
     }
 
-    /// Current sensor values at `state` (updates spin unwrapping).
-    pub fn measure(&mut self, model: &Model, state: &State) -> Vec<f64> {
+    /// Current sensor values at `state` with the parameters `params` (updates spin
+    /// unwrapping).
+    pub fn measure(&mut self, model: &Model, params: &Params, state: &State) -> Vec<f64> {
         self.sensors
             .iter_mut()
             .map(|s| match s {
@@ -197,7 +199,7 @@ impl Recorder {
                     *prev
                 }
                 Resolved::Element(id, q) => model
-                    .element_outputs(*id, state)
+                    .element_outputs(params, *id, state)
                     .into_iter()
                     .find(|o| &o.name == q)
                     .map(|o| o.value)
@@ -207,8 +209,8 @@ impl Recorder {
     }
 
     /// Record a sample now.
-    pub fn record(&mut self, model: &Model, state: &State) {
-        let v = self.measure(model, state);
+    pub fn record(&mut self, model: &Model, params: &Params, state: &State) {
+        let v = self.measure(model, params, state);
         self.time.push(state.t);
         for (h, x) in self.values.iter_mut().zip(v) {
             h.push(x);
@@ -240,9 +242,9 @@ impl Recorder {
 }
 
 impl Observer for Recorder {
-    fn observe(&mut self, model: &Model, state: &State) -> bool {
+    fn observe(&mut self, model: &Model, params: &Params, state: &State) -> bool {
         if state.t + 1e-12 >= self.next {
-            self.record(model, state);
+            self.record(model, params, state);
             self.next = state.t + self.interval;
         } else {
             // keep spin unwrapping current between samples

@@ -5,7 +5,7 @@
 //! window and stops the run.
 
 use crate::error::SolveError;
-use crate::model::{Model, Observer, State};
+use crate::model::{Model, Observer, Params, State};
 use crate::solvers::sensors::{Recorder, SensorError, SensorSpec};
 use crate::solvers::transient::{GeneralizedAlpha, TransientOptions, TransientStats};
 
@@ -216,8 +216,8 @@ impl SettleMonitor {
 }
 
 impl Observer for SettleMonitor {
-    fn observe(&mut self, model: &Model, state: &State) -> bool {
-        self.rec.observe(model, state);
+    fn observe(&mut self, model: &Model, params: &Params, state: &State) -> bool {
+        self.rec.observe(model, params, state);
         let t = state.t;
         if self.settled_at.is_none() && self.is_stationary(t) {
             self.settled_at = Some(t);
@@ -230,6 +230,7 @@ impl Observer for SettleMonitor {
 /// Integrate until settled, average, and return the averaged channels.
 pub fn run_to_steady_state(
     model: &Model,
+    params: &Params,
     state: &mut State,
     transient: TransientOptions,
     settle: SettleOptions,
@@ -237,7 +238,7 @@ pub fn run_to_steady_state(
 ) -> Result<SettledResult, SolveError> {
     let mut mon = SettleMonitor::new(model, channels, settle)
         .map_err(|e| SolveError::InvalidOptions(e.to_string()))?;
-    let mut ga = GeneralizedAlpha::new(model, transient)?;
+    let mut ga = GeneralizedAlpha::new(model, params, transient)?;
     ga.initialize(state)?;
     let stats = ga.run(state, settle.max_time, &mut mon)?;
     let t_end = state.t;

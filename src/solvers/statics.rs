@@ -1,11 +1,11 @@
 //! Static equilibrium: Newton on `F(q) = 0`, `phi(q) = 0` with velocities and accelerations
 //! held at their current values (zero for a system at rest).
 
-use crate::assembly::{JacobianRequest, Workspace, assemble};
-use crate::error::{Contributor, SolveError};
-use crate::math::sparse::{LuFailure, SparseLu};
+use super::newton::{self, NewtonSystem};
+use crate::error::SolveError;
+use crate::math::sparse::SparseLu;
 use crate::model::retract::retract;
-use crate::model::{Coefficients, Model, State};
+use crate::model::{Coefficients, Model, Params, State};
 
 /// Options of the static solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,103 +36,61 @@ pub struct StaticReport {
     pub residual_constraint: f64,
 }
 
-/// Solve the static equilibrium in place.
-pub fn solve_static(
-    model: &Model,
-    state: &mut State,
-    opts: StaticOptions,
-) -> Result<StaticReport, SolveError> {
-    let n_dof = model.n_dof();
-    let n_mult = model.n_multipliers();
-    let mut ws = Workspace::new(model);
-    let mut lu = SparseLu::new(model.pattern().clone());
-    let mut values = vec![0.0; model.pattern().nnz()];
-    let mut forces = vec![0.0; n_dof];
-    let mut phi = vec![0.0; n_mult];
-    let mut rhs = vec![0.0; n_dof + n_mult];
-    let mut reference = state.clone();
-    for it in 0..opts.max_iterations {
-        let bad = assemble(
+impl StaticOptions {
+    /// Solve the static equilibrium of `model` with `params` in place (`state` holds the
+    /// guess; its velocities and accelerations are held).
+    pub fn solve(
+        &self,
+        model: &Model,
+        params: &Params,
+        state: &mut State,
+    ) -> Result<StaticReport, SolveError> {
+        let n_dof = model.n_dof();
+        let mut sys = NewtonSystem::new(model, SparseLu::new(model.pattern().clone()));
+        let mut reference = state.clone();
+        for it in 0..self.max_iterations {
+            sys.assemble(model, params, state, Some(Coefficients::STATIC), it)?;
+            let (rf, rc) = sys.rhs.split_at_mut(n_dof);
+            rf.copy_from_slice(&sys.forces);
+            for (r, p) in rc.iter_mut().zip(&sys.phi) {
+                *r = -p;
+            }
+            let singular = |f| {
+                newton::singular(
+                    model,
+                    state.t,
+                    it,
+                    f,
+                    "the stiffness matrix",
+                    "a body has a direction with no stiffness (free spin, missing support); static equilibrium needs every DOF held",
+                )
+            };
+            sys.lu.factor(&sys.values).map_err(singular)?;
+            sys.lu.solve_in_place(&mut sys.rhs).map_err(singular)?;
+            let norm = newton::max_abs(&sys.rhs[..n_dof]);
+            reference.clone_from(state);
+            retract(model, &reference, &sys.rhs[..n_dof], state);
+            for (l, d) in state.lambda.iter_mut().zip(&sys.rhs[n_dof..]) {
+                *l += d;
+            }
+            model.commit_memory(params, state);
+            if norm <= self.abs_tol {
+                sys.assemble(model, params, state, None, it)?;
+                let (residual_force, residual_constraint) = sys.residuals();
+                return Ok(StaticReport {
+                    iterations: it + 1,
+                    residual_force,
+                    residual_constraint,
+                });
+            }
+        }
+        Err(newton::diverged(
             model,
-            state,
-            &mut ws,
-            &mut forces,
-            &mut phi,
-            Some(JacobianRequest {
-                coeffs: Coefficients::STATIC,
-                values: &mut values,
-            }),
-        );
-        if let Some(e) = bad {
-            let el = &model.elements()[e];
-            return Err(SolveError::NotFinite {
-                t: state.t,
-                iteration: it,
-                equation: format!("{} {}", el.kind(), el.name()),
-                hint: format!(
-                    "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
-                    el.kind(),
-                    el.name()
-                ),
-            });
-        }
-        rhs[..n_dof].copy_from_slice(&forces);
-        for m in 0..n_mult {
-            rhs[n_dof + m] = -phi[m];
-        }
-        let singular = |f: LuFailure| SolveError::Singular {
-            t: state.t,
-            iteration: it,
-            equation: match f {
-                LuFailure::Singular { index: Some(i) } => model.describe_unknown(i),
-                _ => "the stiffness matrix".into(),
-            },
-            hint: format!(
-                "a body has a direction with no stiffness (free spin, missing support); static equilibrium needs every DOF held{}",
-                match f {
-                    LuFailure::Singular { index: Some(i) } if i < n_dof => format!(
-                        "; acting on {}: {}",
-                        model.describe_unknown(i),
-                        super::diagnose::describe_elements_on(model, i)
-                    ),
-                    _ => String::new(),
-                }
-            ),
-        };
-        lu.factor(&values).map_err(singular)?;
-        lu.solve_in_place(&mut rhs).map_err(singular)?;
-        let norm = rhs[..n_dof].iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        reference.clone_from(state);
-        retract(model, &reference, &rhs[..n_dof], state);
-        for m in 0..n_mult {
-            state.lambda[m] += rhs[n_dof + m];
-        }
-        if norm <= opts.abs_tol {
-            model.commit_memory(state);
-            assemble(model, state, &mut ws, &mut forces, &mut phi, None);
-            return Ok(StaticReport {
-                iterations: it + 1,
-                residual_force: forces.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-                residual_constraint: phi.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-            });
-        }
-        model.commit_memory(state);
+            state.t,
+            self.max_iterations,
+            &sys.forces,
+            "the equilibrium may not exist (a mechanism under load) or be far from the start"
+                .into(),
+        ))
     }
-    let mut idx: Vec<usize> = (0..n_dof).collect();
-    idx.sort_by(|&a, &b| forces[b].abs().total_cmp(&forces[a].abs()));
-    Err(SolveError::NewtonDiverged {
-        t: state.t,
-        iterations: opts.max_iterations,
-        residual: forces.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-        worst: idx
-            .into_iter()
-            .take(3)
-            .map(|i| Contributor {
-                equation: model.describe_unknown(i),
-                value: forces[i].abs(),
-            })
-            .collect(),
-        hint: "the equilibrium may not exist (a mechanism under load) or be far from the start"
-            .into(),
-    })
 }

@@ -15,13 +15,15 @@
 //! with speed-dependent loads such as the propeller law fixes `s`). Newton uses the same
 //! element Jacobians as the integrator, `J = K + C dv/dq`, started from the initial state.
 
+use super::diagnose::describe_elements_on;
+use super::newton::{self, max_abs};
 use crate::assembly::{JacobianRequest, Workspace, assemble};
-use crate::error::{Contributor, SolveError};
+use crate::error::SolveError;
 use crate::math::rotation::skew;
-use crate::math::sparse::{LuFailure, SparseLu, SparsePattern};
+use crate::math::sparse::{SparseLu, SparsePattern};
 use crate::model::nodes::NodeKind;
 use crate::model::retract::{retract, retract_scaled};
-use crate::model::{Coefficients, Model, State};
+use crate::model::{Coefficients, ElementId, Model, Params, State};
 use nalgebra::Vector3;
 
 /// Options of the direct steady-state solver.
@@ -92,130 +94,182 @@ fn steady_velocity(model: &Model, reference: &State, pat: &Pattern, s: f64, stat
     state.a.fill(0.0);
 }
 
-/// Solve for the steady state in place. `state` holds the initial guess: the train at its
-/// nominal speeds (their pattern fixes the speed ratios) in the undeformed configuration.
-pub fn solve_steady(
-    model: &Model,
-    state: &mut State,
-    opts: SteadyOptions,
-) -> Result<SteadyReport, SolveError> {
-    let n_dof = model.n_dof();
-    let n_mult = model.n_multipliers();
-    let n = n_dof + n_mult;
-    let v0 = state.v.clone();
-    let norm = v0.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !(norm > 0.0) {
-        return Err(SolveError::SteadyStateNotFound {
-            reason: "no initial speeds: give the rotating bodies their nominal speeds, whose ratios define the train".into(),
-        });
+/// Coefficients of the iteration-matrix blocks.
+const fn coeffs(
+    mass: f64,
+    damping: f64,
+    stiffness: f64,
+    multiplier: f64,
+    constraint: f64,
+) -> Coefficients {
+    Coefficients {
+        mass,
+        damping,
+        stiffness,
+        multiplier,
+        constraint,
     }
-    let pat = Pattern { v0, norm };
-    let reference = state.clone();
-    let t0 = state.t;
-    // Rheonomic constraints (prescribed speeds) fix the speed; otherwise border the system.
-    let tdep_rows: Vec<usize> = model
-        .elements()
-        .iter()
-        .enumerate()
-        .filter(|(_, e)| e.is_time_dependent() && e.n_multipliers() > 0)
-        .flat_map(|(i, _)| {
-            let l = model.layout(crate::model::ElementId(i));
-            l.mult_offset..l.mult_offset + l.n_mult
-        })
-        .collect();
-    let prescribed = !tdep_rows.is_empty();
-    let nb = if prescribed { n } else { n + 1 };
-    // Pattern: the model's, plus a dense last row and column when bordered.
-    let base = model.pattern();
-    let mut entries = Vec::with_capacity(base.nnz() + 2 * nb);
-    for c in 0..n {
-        for k in base.col_ptr()[c]..base.col_ptr()[c + 1] {
-            entries.push((base.row_indices()[k], c));
+}
+/// `K` and the constraint blocks.
+const STIFFNESS: Coefficients = coeffs(0.0, 0.0, 1.0, 1.0, 1.0);
+/// `C`.
+const DAMPING: Coefficients = coeffs(0.0, 1.0, 0.0, 0.0, 0.0);
+
+/// A correction larger than this (m or rad) is scaled down as a whole (damped Newton).
+const MAX_STEP: f64 = 1.0;
+
+/// The bordered system and every buffer of the iteration, allocated once per solve.
+struct SteadyWorkspace {
+    ws: Workspace,
+    /// Rows of the rheonomic constraints (prescribed speeds); empty: bordered by the speed.
+    tdep_rows: Vec<usize>,
+    /// The model's pattern, bordered by a dense last row and column unless prescribed.
+    bpat: SparsePattern,
+    /// Position in `bpat` of each entry of the model's pattern.
+    map: Vec<usize>,
+    lu: SparseLu,
+    kvals: Vec<f64>,
+    cvals: Vec<f64>,
+    vals: Vec<f64>,
+    forces: Vec<f64>,
+    phi: Vec<f64>,
+    phi_p: Vec<f64>,
+    phi_m: Vec<f64>,
+    rhs: Vec<f64>,
+    /// Speed direction in velocity space at the current configuration.
+    vdir: Vec<f64>,
+    /// Scratch of length `n` (products with the pattern).
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Scratch states (a trial configuration, the current one).
+    trial: State,
+    current: State,
+}
+
+impl SteadyWorkspace {
+    fn new(model: &Model, state: &State) -> Self {
+        let n = model.n_unknowns();
+        let tdep_rows: Vec<usize> = model
+            .elements()
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.is_time_dependent() && e.n_multipliers() > 0)
+            .flat_map(|(i, _)| {
+                let l = model.layout(ElementId(i));
+                l.mult_offset..l.mult_offset + l.n_mult
+            })
+            .collect();
+        let nb = if tdep_rows.is_empty() { n + 1 } else { n };
+        let base = model.pattern();
+        let mut entries = Vec::with_capacity(base.nnz() + 2 * nb);
+        for c in 0..n {
+            for k in base.col_ptr()[c]..base.col_ptr()[c + 1] {
+                entries.push((base.row_indices()[k], c));
+            }
+        }
+        if tdep_rows.is_empty() {
+            for i in 0..nb {
+                entries.push((i, n));
+                entries.push((n, i));
+            }
+        }
+        let bpat = SparsePattern::from_entries(nb, &entries);
+        let map: Vec<usize> = (0..base.nnz())
+            .map(|k| {
+                let c = base.col_ptr().partition_point(|&p| p <= k) - 1;
+                bpat.index(base.row_indices()[k], c).unwrap_or(0)
+            })
+            .collect();
+        let n_mult = model.n_multipliers();
+        Self {
+            ws: Workspace::new(model),
+            tdep_rows,
+            lu: SparseLu::new(bpat.clone()),
+            vals: vec![0.0; bpat.nnz()],
+            bpat,
+            map,
+            kvals: vec![0.0; base.nnz()],
+            cvals: vec![0.0; base.nnz()],
+            forces: vec![0.0; model.n_dof()],
+            phi: vec![0.0; n_mult],
+            phi_p: vec![0.0; n_mult],
+            phi_m: vec![0.0; n_mult],
+            rhs: vec![0.0; nb],
+            vdir: vec![0.0; model.n_dof()],
+            x: vec![0.0; n],
+            y: vec![0.0; n],
+            trial: state.clone(),
+            current: state.clone(),
         }
     }
-    if !prescribed {
-        for i in 0..nb {
-            entries.push((i, n));
-            entries.push((n, i));
+
+    fn prescribed(&self) -> bool {
+        !self.tdep_rows.is_empty()
+    }
+
+    /// Forces and residuals only.
+    fn residual(
+        &mut self,
+        model: &Model,
+        params: &Params,
+        state: &State,
+        it: usize,
+    ) -> Result<(), SolveError> {
+        match assemble(
+            model,
+            params,
+            state,
+            &mut self.ws,
+            &mut self.forces,
+            &mut self.phi,
+            None,
+        ) {
+            Some(e) => Err(newton::not_finite(params, state.t, it, e)),
+            None => Ok(()),
         }
     }
-    let bpat = SparsePattern::from_entries(nb, &entries);
-    let map: Vec<usize> = (0..base.nnz())
-        .map(|k| {
-            let c = base.col_ptr().partition_point(|&p| p <= k) - 1;
-            bpat.index(base.row_indices()[k], c).unwrap_or(0)
-        })
-        .collect();
-    let mut lu = SparseLu::new(bpat.clone());
-    let mut ws = Workspace::new(model);
-    let mut kvals = vec![0.0; base.nnz()];
-    let mut cvals = vec![0.0; base.nnz()];
-    let mut vals = vec![0.0; bpat.nnz()];
-    let mut forces = vec![0.0; n_dof];
-    let mut phi = vec![0.0; n_mult];
-    let mut phi_t = vec![0.0; n_mult];
-    // Phase of the train along the speed pattern, accumulated from the corrections (the
-    // gauge that removes the free spin from the Newton system).
-    let mut phase = 0.0;
-    let mut s = 1.0;
-    let mut rhs = vec![0.0; nb];
-    let coeff = |m: f64, d: f64, k: f64, l: f64, c: f64| Coefficients {
-        mass: m,
-        damping: d,
-        stiffness: k,
-        multiplier: l,
-        constraint: c,
-    };
-    let describe = |i: usize| -> String {
-        if i < n {
-            model.describe_unknown(i)
-        } else {
-            "train speed".into()
-        }
-    };
-    for it in 0..opts.max_iterations {
-        state.t = t0;
-        steady_velocity(model, &reference, &pat, s, state);
+
+    /// `J = K + C dv/dq` into `vals` (bordered pattern), with forces and residuals; the spin
+    /// follows the body's tilt, `dw_i/dtheta_i = -(w_i)^`.
+    fn jacobian(
+        &mut self,
+        model: &Model,
+        params: &Params,
+        state: &State,
+        it: usize,
+    ) -> Result<(), SolveError> {
         let bad = assemble(
             model,
+            params,
             state,
-            &mut ws,
-            &mut forces,
-            &mut phi,
+            &mut self.ws,
+            &mut self.forces,
+            &mut self.phi,
             Some(JacobianRequest {
-                coeffs: coeff(0.0, 0.0, 1.0, 1.0, 1.0),
-                values: &mut kvals,
+                coeffs: STIFFNESS,
+                values: &mut self.kvals,
             }),
         );
         if let Some(e) = bad {
-            let el = &model.elements()[e];
-            return Err(SolveError::NotFinite {
-                t: t0,
-                iteration: it,
-                equation: format!("{} {}", el.kind(), el.name()),
-                hint: format!(
-                    "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
-                    el.kind(),
-                    el.name()
-                ),
-            });
+            return Err(newton::not_finite(params, state.t, it, e));
         }
         assemble(
             model,
+            params,
             state,
-            &mut ws,
-            &mut forces,
-            &mut phi,
+            &mut self.ws,
+            &mut self.forces,
+            &mut self.phi,
             Some(JacobianRequest {
-                coeffs: coeff(0.0, 1.0, 0.0, 0.0, 0.0),
-                values: &mut cvals,
+                coeffs: DAMPING,
+                values: &mut self.cvals,
             }),
         );
-        // J = K + C dv/dq: the spin follows the body's tilt, dw_i/dtheta_i = -(w_i)^
-        vals.fill(0.0);
-        for (k, &p) in map.iter().enumerate() {
-            vals[p] += kvals[k];
+        self.vals.fill(0.0);
+        for (k, &p) in self.map.iter().enumerate() {
+            self.vals[p] += self.kvals[k];
         }
+        let base = model.pattern();
         for node in model.nodes() {
             if !node.is_rigid() {
                 continue;
@@ -236,206 +290,301 @@ pub fn solve_steady(
                     let col = o + j;
                     for k in base.col_ptr()[col]..base.col_ptr()[col + 1] {
                         let r = base.row_indices()[k];
-                        if let Some(p) = bpat.index(r, o + c) {
-                            vals[p] += cvals[k] * f;
+                        if let Some(p) = self.bpat.index(r, o + c) {
+                            self.vals[p] += self.cvals[k] * f;
                         }
                     }
                 }
             }
         }
-        // speed direction in velocity space at this configuration
-        let vdir: Vec<f64> = {
-            let mut tmp = state.clone();
-            steady_velocity(model, &reference, &pat, 1.0, &mut tmp);
-            tmp.v
+        Ok(())
+    }
+
+    /// `y = A x` for block values `a` of the model's pattern and `x = (vdir, 0)`.
+    fn times_vdir(&mut self, model: &Model, block: Block) {
+        let n_dof = model.n_dof();
+        self.x[..n_dof].copy_from_slice(&self.vdir);
+        self.x[n_dof..].fill(0.0);
+        self.y.fill(0.0);
+        let a = match block {
+            Block::Stiffness => &self.kvals,
+            Block::Damping => &self.cvals,
         };
-        if prescribed {
-            // s from the velocity-level condition of the prescribed speeds: B v(s) + phi_t = 0
-            let eps = 1e-6;
-            let mut sp = state.clone();
-            sp.t = t0 + eps;
-            assemble(model, &sp, &mut ws, &mut forces, &mut phi_t, None);
-            let mut sm = state.clone();
-            sm.t = t0 - eps;
-            let mut phi_m = vec![0.0; n_mult];
-            assemble(model, &sm, &mut ws, &mut forces, &mut phi_m, None);
-            let mut bv = vec![0.0; n];
-            let mut x = vec![0.0; n];
-            x[..n_dof].copy_from_slice(&vdir);
-            base.mul_add(&kvals, &x, &mut bv);
-            let (mut num, mut den) = (0.0, 0.0);
-            for &r in &tdep_rows {
-                let pt = (phi_t[r] - phi_m[r]) / (2.0 * eps);
-                let b = bv[n_dof + r];
-                num -= pt * b;
-                den += b * b;
-            }
-            if !(den > 0.0) {
-                return Err(SolveError::SteadyStateNotFound {
-                    reason: "the prescribed speed does not act on the initial speed pattern (the constrained body is not turning)".into(),
-                });
-            }
-            s = num / den;
-            steady_velocity(model, &reference, &pat, s, state);
-            assemble(model, state, &mut ws, &mut forces, &mut phi, None);
-        } else {
-            // speed column dF/ds -> J column C vdir; gauge row: phase along the pattern
-            let mut cv = vec![0.0; n];
-            let mut x = vec![0.0; n];
-            x[..n_dof].copy_from_slice(&vdir);
-            base.mul_add(&cvals, &x, &mut cv);
-            for i in 0..n {
-                if let Some(p) = bpat.index(i, n) {
-                    vals[p] += cv[i];
-                }
-            }
-            for j in 0..n_dof {
-                if let Some(p) = bpat.index(n, j) {
-                    vals[p] += vdir[j] / pat.norm;
-                }
-            }
-            let sensitivity: f64 = vdir.iter().zip(&cv).map(|(a, b)| a * b).sum();
-            let scale: f64 = cv.iter().map(|x| x.abs()).fold(0.0, f64::max).max(1e-300);
-            if sensitivity.abs() <= 1e-12 * scale * pat.norm {
-                if it == 0 {
-                    return Err(SolveError::SteadyStateNotFound {
-                        reason: "the speed is not determined: the train has no speed-dependent load (e.g. a propeller law) or prescribed speed".into(),
-                    });
-                }
-                // the loads have stopped responding to speed part-way: nothing balances
-                let (i, f) = forces.iter().enumerate().fold((0, 0.0f64), |a, (i, f)| {
-                    if f.abs() > a.1 { (i, f.abs()) } else { a }
-                });
-                return Err(SolveError::SteadyStateNotFound {
-                    reason: format!(
-                        "no equilibrium: at iteration {it} (speed scale {s:.6e} of the initial speeds) the speed-dependent loads no longer change with speed, with residual {f:.3e} on {} (acting: {}); hint: the drive exceeds what the loads absorb at any speed (a saturating torque table?)",
-                        describe(i),
-                        super::diagnose::describe_elements_on(model, i)
-                    ),
-                });
-            }
-        }
-        rhs[..n_dof].copy_from_slice(&forces);
-        for m in 0..n_mult {
-            rhs[n_dof + m] = -phi[m];
-        }
-        if !prescribed {
-            rhs[n] = -phase;
-        }
-        let singular = |f: LuFailure| SolveError::Singular {
-            t: t0,
-            iteration: it,
-            equation: match f {
-                LuFailure::Singular { index: Some(i) } => describe(i),
-                _ => "the steady-state Jacobian".into(),
-            },
-            hint: format!(
-                "a body may be held in no direction but its spin, or the speed may be undetermined{}",
-                match f {
-                    LuFailure::Singular { index: Some(i) } if i < n_dof => format!(
-                        "; acting on {}: {}",
-                        model.describe_unknown(i),
-                        super::diagnose::describe_elements_on(model, i)
-                    ),
-                    _ => String::new(),
-                }
-            ),
-        };
-        lu.factor(&vals).map_err(singular)?;
-        lu.solve_in_place(&mut rhs).map_err(singular)?;
-        // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as a
-        // whole. It is taken only when a direction is (nearly) unrestrained at the guess,
-        // e.g. gears resting inside their backlash with no mesh stiffness; the scaled step
-        // closes the gap and the next Jacobian has the mesh back.
-        const MAX_STEP: f64 = 1.0;
-        let largest = rhs[..n_dof].iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        if largest > MAX_STEP {
-            let f = MAX_STEP / largest;
-            rhs.iter_mut().for_each(|x| *x *= f);
-        }
-        let mut step: f64 = 0.0;
-        for i in 0..n_dof {
-            step = step.max(rhs[i].abs());
-        }
-        // Backtracking: while far from the solution, halve the correction until the
-        // largest residual force drops (a guess with gears inside their backlash makes
-        // full Newton steps cycle between the flanks). Near the solution the full step is
-        // always taken: its residual is round-off. Each correction is a left increment of
-        // the current configuration, the perturbation the element Jacobians are taken for.
-        // (Accumulating a total increment from the start and retracting exp(dq) R0 instead
-        // mixes the tilt directions by the SO(3) Jacobian of the accumulated spin phase,
-        // J_l(dq), and Newton converges only linearly: a 0.33 rad phase gave a contraction
-        // of (1 - cos 0.33) / 0.33 = 0.16.)
-        let r0 = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
-        if step > 1e-8 {
-            let mut f_step = 1.0;
-            let mut best = (f64::INFINITY, 1.0);
-            let mut trial = state.clone();
-            for _ in 0..7 {
-                retract_scaled(model, state, &rhs[..n_dof], f_step, &mut trial);
-                for m in 0..n_mult {
-                    trial.lambda[m] = state.lambda[m] + f_step * rhs[n_dof + m];
-                }
-                let st = if prescribed { s } else { s + f_step * rhs[n] };
-                steady_velocity(model, &reference, &pat, st, &mut trial);
-                assemble(model, &trial, &mut ws, &mut forces, &mut phi, None);
-                let r = forces.iter().fold(0.0f64, |a, f| a.max(f.abs()));
-                if r < best.0 {
-                    best = (r, f_step);
-                }
-                if r < r0 {
-                    break;
-                }
-                f_step *= 0.5;
-            }
-            if best.1 < 1.0 {
-                rhs.iter_mut().for_each(|x| *x *= best.1);
-                step *= best.1;
-            }
-        }
-        if !prescribed {
-            phase += vdir.iter().zip(&rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
-        }
-        let current = state.clone();
-        retract(model, &current, &rhs[..n_dof], state);
-        for m in 0..n_mult {
-            state.lambda[m] += rhs[n_dof + m];
-        }
-        let ds = if prescribed { 0.0 } else { rhs[n] };
-        s += ds;
-        if !s.is_finite() || !step.is_finite() {
+        model.pattern().mul_add(a, &self.x, &mut self.y);
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Block {
+    Stiffness,
+    Damping,
+}
+
+impl SteadyOptions {
+    /// Solve for the steady state of `model` with `params` in place. `state` holds the
+    /// initial guess: the train at its nominal speeds (their pattern fixes the speed
+    /// ratios) in the undeformed configuration.
+    pub fn solve(
+        &self,
+        model: &Model,
+        params: &Params,
+        state: &mut State,
+    ) -> Result<SteadyReport, SolveError> {
+        let n_dof = model.n_dof();
+        let n_mult = model.n_multipliers();
+        let n = n_dof + n_mult;
+        let v0 = state.v.clone();
+        let norm = v0.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if !(norm > 0.0) {
             return Err(SolveError::SteadyStateNotFound {
-                reason: format!("Newton produced a non-finite correction at iteration {it}"),
+                reason: "no initial speeds: give the rotating bodies their nominal speeds, whose ratios define the train".into(),
             });
         }
-        if step <= opts.abs_tol && ds.abs() <= opts.speed_tol * s.abs().max(1e-300) {
+        let pat = Pattern { v0, norm };
+        let reference = state.clone();
+        let t0 = state.t;
+        let mut w = SteadyWorkspace::new(model, state);
+        let prescribed = w.prescribed();
+        // Phase of the train along the speed pattern, accumulated from the corrections (the
+        // gauge that removes the free spin from the Newton system).
+        let mut phase = 0.0;
+        let mut s = 1.0;
+        for it in 0..self.max_iterations {
+            state.t = t0;
             steady_velocity(model, &reference, &pat, s, state);
-            model.commit_memory(state);
-            assemble(model, state, &mut ws, &mut forces, &mut phi, None);
-            return Ok(SteadyReport {
-                iterations: it + 1,
-                speed_scale: s,
-                residual_force: forces.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-                residual_constraint: phi.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-                speed_prescribed: prescribed,
-            });
+            w.jacobian(model, params, state, it)?;
+            // speed direction in velocity space at this configuration
+            w.trial.clone_from(state);
+            steady_velocity(model, &reference, &pat, 1.0, &mut w.trial);
+            w.vdir.copy_from_slice(&w.trial.v);
+            if prescribed {
+                s = prescribed_speed(model, params, &mut w, state, t0)?;
+                steady_velocity(model, &reference, &pat, s, state);
+                w.residual(model, params, state, it)?;
+            } else {
+                border(model, &mut w, &pat, it, s)?;
+            }
+            w.rhs[..n_dof].copy_from_slice(&w.forces);
+            for m in 0..n_mult {
+                w.rhs[n_dof + m] = -w.phi[m];
+            }
+            if !prescribed {
+                w.rhs[n] = -phase;
+            }
+            let singular = |f| {
+                newton::singular(
+                    model,
+                    t0,
+                    it,
+                    f,
+                    "the steady-state Jacobian",
+                    "a body may be held in no direction but its spin, or the speed may be undetermined",
+                )
+            };
+            w.lu.factor(&w.vals).map_err(singular)?;
+            w.lu.solve_in_place(&mut w.rhs).map_err(singular)?;
+            // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as
+            // a whole. It is taken only when a direction is (nearly) unrestrained at the
+            // guess, e.g. gears resting inside their backlash with no mesh stiffness; the
+            // scaled step closes the gap and the next Jacobian has the mesh back.
+            let largest = max_abs(&w.rhs[..n_dof]);
+            if largest > MAX_STEP {
+                let f = MAX_STEP / largest;
+                w.rhs.iter_mut().for_each(|x| *x *= f);
+            }
+            let mut step = max_abs(&w.rhs[..n_dof]);
+            if step > 1e-8 {
+                let f = backtrack(
+                    model, params, &mut w, state, &reference, &pat, s, prescribed,
+                );
+                if f < 1.0 {
+                    w.rhs.iter_mut().for_each(|x| *x *= f);
+                    step *= f;
+                }
+            }
+            if !prescribed {
+                phase += w.vdir.iter().zip(&w.rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
+            }
+            w.current.clone_from(state);
+            retract(model, &w.current, &w.rhs[..n_dof], state);
+            for m in 0..n_mult {
+                state.lambda[m] += w.rhs[n_dof + m];
+            }
+            let ds = if prescribed { 0.0 } else { w.rhs[n] };
+            s += ds;
+            if !s.is_finite() || !step.is_finite() {
+                return Err(SolveError::SteadyStateNotFound {
+                    reason: format!("Newton produced a non-finite correction at iteration {it}"),
+                });
+            }
+            if step <= self.abs_tol && ds.abs() <= self.speed_tol * s.abs().max(1e-300) {
+                steady_velocity(model, &reference, &pat, s, state);
+                model.commit_memory(params, state);
+                w.residual(model, params, state, it)?;
+                return Ok(SteadyReport {
+                    iterations: it + 1,
+                    speed_scale: s,
+                    residual_force: max_abs(&w.forces),
+                    residual_constraint: max_abs(&w.phi),
+                    speed_prescribed: prescribed,
+                });
+            }
+        }
+        Err(newton::diverged(
+            model,
+            t0,
+            self.max_iterations,
+            &w.forces,
+            "the steady state may not exist (input torque exceeding what the loads absorb at any speed), or the initial speeds are far from it".into(),
+        ))
+    }
+}
+
+/// The speed scale fixed by the velocity-level condition of the prescribed speeds,
+/// `B v(s) + phi_t = 0` (least squares over their rows).
+fn prescribed_speed(
+    model: &Model,
+    params: &Params,
+    w: &mut SteadyWorkspace,
+    state: &State,
+    t0: f64,
+) -> Result<f64, SolveError> {
+    let n_dof = model.n_dof();
+    let eps = 1e-6;
+    w.trial.clone_from(state);
+    w.trial.t = t0 + eps;
+    assemble(
+        model,
+        params,
+        &w.trial,
+        &mut w.ws,
+        &mut w.forces,
+        &mut w.phi_p,
+        None,
+    );
+    w.trial.t = t0 - eps;
+    assemble(
+        model,
+        params,
+        &w.trial,
+        &mut w.ws,
+        &mut w.forces,
+        &mut w.phi_m,
+        None,
+    );
+    w.times_vdir(model, Block::Stiffness);
+    let (mut num, mut den) = (0.0, 0.0);
+    for &r in &w.tdep_rows {
+        let pt = (w.phi_p[r] - w.phi_m[r]) / (2.0 * eps);
+        let b = w.y[n_dof + r];
+        num -= pt * b;
+        den += b * b;
+    }
+    if !(den > 0.0) {
+        return Err(SolveError::SteadyStateNotFound {
+            reason: "the prescribed speed does not act on the initial speed pattern (the constrained body is not turning)".into(),
+        });
+    }
+    Ok(num / den)
+}
+
+/// Border the system by the speed: column `dF/ds = C vdir`, gauge row the phase along the
+/// pattern. Fails when the loads do not respond to speed (nothing fixes it).
+fn border(
+    model: &Model,
+    w: &mut SteadyWorkspace,
+    pat: &Pattern,
+    it: usize,
+    s: f64,
+) -> Result<(), SolveError> {
+    let (n_dof, n) = (model.n_dof(), model.n_unknowns());
+    w.times_vdir(model, Block::Damping);
+    for i in 0..n {
+        if let Some(p) = w.bpat.index(i, n) {
+            w.vals[p] += w.y[i];
         }
     }
-    let mut idx: Vec<usize> = (0..n_dof).collect();
-    idx.sort_by(|&a, &b| forces[b].abs().total_cmp(&forces[a].abs()));
-    let worst: Vec<Contributor> = idx
-        .into_iter()
-        .take(3)
-        .map(|i| Contributor {
-            equation: model.describe_unknown(i),
-            value: forces[i].abs(),
-        })
-        .collect();
-    Err(SolveError::NewtonDiverged {
-        t: t0,
-        iterations: opts.max_iterations,
-        residual: forces.iter().fold(0.0f64, |a, f| a.max(f.abs())),
-        worst,
-        hint: "the steady state may not exist (input torque exceeding what the loads absorb at any speed), or the initial speeds are far from it".into(),
+    for j in 0..n_dof {
+        if let Some(p) = w.bpat.index(n, j) {
+            w.vals[p] += w.vdir[j] / pat.norm;
+        }
+    }
+    let sensitivity: f64 = w.vdir.iter().zip(&w.y).map(|(a, b)| a * b).sum();
+    let scale: f64 = w.y.iter().map(|x| x.abs()).fold(0.0, f64::max).max(1e-300);
+    if sensitivity.abs() > 1e-12 * scale * pat.norm {
+        return Ok(());
+    }
+    if it == 0 {
+        return Err(SolveError::SteadyStateNotFound {
+            reason: "the speed is not determined: the train has no speed-dependent load (e.g. a propeller law) or prescribed speed".into(),
+        });
+    }
+    // the loads have stopped responding to speed part-way: nothing balances
+    let (i, f) =
+        w.forces.iter().enumerate().fold(
+            (0, 0.0f64),
+            |a, (i, f)| {
+                if f.abs() > a.1 { (i, f.abs()) } else { a }
+            },
+        );
+    Err(SolveError::SteadyStateNotFound {
+        reason: format!(
+            "no equilibrium: at iteration {it} (speed scale {s:.6e} of the initial speeds) the speed-dependent loads no longer change with speed, with residual {f:.3e} on {} (acting: {}); hint: the drive exceeds what the loads absorb at any speed (a saturating torque table?)",
+            model.describe_unknown(i),
+            describe_elements_on(model, i)
+        ),
     })
+}
+
+/// Backtracking: while far from the solution, the fraction of the correction `w.rhs` whose
+/// largest residual force is below the current one (halving up to 7 times; the best trial
+/// if none is). A guess with gears inside their backlash makes full Newton steps cycle
+/// between the flanks; near the solution the full step is always taken. Each correction is
+/// a left increment of the current configuration, the perturbation the element Jacobians
+/// are taken for. (Accumulating a total increment from the start and retracting
+/// exp(dq) R0 instead mixes the tilt directions by the SO(3) Jacobian of the accumulated
+/// spin phase, J_l(dq), and Newton converges only linearly: a 0.33 rad phase gave a
+/// contraction of (1 - cos 0.33) / 0.33 = 0.16.)
+#[allow(clippy::too_many_arguments)]
+fn backtrack(
+    model: &Model,
+    params: &Params,
+    w: &mut SteadyWorkspace,
+    state: &State,
+    reference: &State,
+    pat: &Pattern,
+    s: f64,
+    prescribed: bool,
+) -> f64 {
+    let (n_dof, n_mult, n) = (model.n_dof(), model.n_multipliers(), model.n_unknowns());
+    let r0 = max_abs(&w.forces);
+    w.trial.clone_from(state);
+    let mut f_step = 1.0;
+    let mut best = (f64::INFINITY, 1.0);
+    for _ in 0..7 {
+        retract_scaled(model, state, &w.rhs[..n_dof], f_step, &mut w.trial);
+        for m in 0..n_mult {
+            w.trial.lambda[m] = state.lambda[m] + f_step * w.rhs[n_dof + m];
+        }
+        let st = if prescribed { s } else { s + f_step * w.rhs[n] };
+        steady_velocity(model, reference, pat, st, &mut w.trial);
+        assemble(
+            model,
+            params,
+            &w.trial,
+            &mut w.ws,
+            &mut w.forces,
+            &mut w.phi,
+            None,
+        );
+        let r = max_abs(&w.forces);
+        if r < best.0 {
+            best = (r, f_step);
+        }
+        if r < r0 {
+            break;
+        }
+        f_step *= 0.5;
+    }
+    best.1
 }

@@ -17,11 +17,12 @@
 //! With the spatial angular velocity and spin-invariant element rows, a train spinning
 //! about fixed axes keeps a valid factorisation for thousands of steps.
 
+use super::newton;
 use crate::assembly::{JacobianRequest, Workspace, assemble};
 use crate::error::{Contributor, SolveError};
 use crate::math::sparse::{LuFailure, SparseLu};
 use crate::model::retract::{retract, retract_scaled};
-use crate::model::{Coefficients, Model, State};
+use crate::model::{Coefficients, Model, Params, State};
 
 /// Adaptive step-size control on the local error of the positions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -93,6 +94,7 @@ pub struct TransientStats {
 /// The generalized-alpha integrator for one model (owns the factorisation and scratch).
 pub struct GeneralizedAlpha<'m> {
     model: &'m Model,
+    params: Params,
     opts: TransientOptions,
     alpha_m: f64,
     alpha_f: f64,
@@ -124,8 +126,12 @@ pub fn alpha_parameters(rho: f64) -> (f64, f64, f64, f64) {
 }
 
 impl<'m> GeneralizedAlpha<'m> {
-    /// An integrator for `model`.
-    pub fn new(model: &'m Model, opts: TransientOptions) -> Result<Self, SolveError> {
+    /// An integrator for `model` with the parameters `params`.
+    pub fn new(
+        model: &'m Model,
+        params: &Params,
+        opts: TransientOptions,
+    ) -> Result<Self, SolveError> {
         if !(opts.step.is_finite() && opts.step > 0.0) {
             return Err(SolveError::InvalidOptions(format!(
                 "step must be > 0, got {}",
@@ -160,6 +166,7 @@ impl<'m> GeneralizedAlpha<'m> {
             .collect();
         Ok(Self {
             model,
+            params: params.clone(),
             opts,
             alpha_m,
             alpha_f,
@@ -192,31 +199,14 @@ impl<'m> GeneralizedAlpha<'m> {
     }
 
     fn singular(&self, t: f64, iteration: usize, f: LuFailure) -> SolveError {
-        let equation = match f {
-            LuFailure::Singular { index: Some(i) } => self.model.describe_unknown(i),
-            LuFailure::Singular { index: None } => "the iteration matrix".into(),
-            LuFailure::OutOfMemory => "out of memory".into(),
-        };
-        let acting = match f {
-            LuFailure::Singular { index: Some(i) } if i < self.model.n_dof() => format!(
-                "; acting on {}: {}",
-                self.model.describe_unknown(i),
-                super::diagnose::describe_elements_on(self.model, i)
-            ),
-            LuFailure::Singular { index: Some(i) } => format!(
-                "; {} may duplicate another constraint",
-                self.model.describe_unknown(i)
-            ),
-            _ => String::new(),
-        };
-        SolveError::Singular {
+        newton::singular(
+            self.model,
             t,
             iteration,
-            equation,
-            hint: format!(
-                "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints){acting}"
-            ),
-        }
+            f,
+            "the iteration matrix",
+            "a body may be unconstrained in some direction with no mass or stiffness, or two constraints remove the same motion (redundant constraints)",
+        )
     }
 
     fn factor(
@@ -227,6 +217,7 @@ impl<'m> GeneralizedAlpha<'m> {
     ) -> Result<(), SolveError> {
         let bad = assemble(
             self.model,
+            &self.params,
             state,
             &mut self.ws,
             &mut self.forces,
@@ -247,17 +238,7 @@ impl<'m> GeneralizedAlpha<'m> {
     }
 
     fn not_finite(&self, t: f64, iteration: usize, element: usize) -> SolveError {
-        let e = &self.model.elements()[element];
-        SolveError::NotFinite {
-            t,
-            iteration,
-            equation: format!("{} {}", e.kind(), e.name()),
-            hint: format!(
-                "{} {} returned a NaN or infinite force or residual: check its parameters (and a user load's closure) at this state",
-                e.kind(),
-                e.name()
-            ),
-        }
+        newton::not_finite(&self.params, t, iteration, element)
     }
 
     /// Make `state` consistent at its time: project velocities onto the velocity
@@ -305,6 +286,7 @@ impl<'m> GeneralizedAlpha<'m> {
         };
         let bad = assemble(
             model,
+            &self.params,
             state,
             &mut self.ws,
             &mut self.forces,
@@ -341,7 +323,15 @@ impl<'m> GeneralizedAlpha<'m> {
         let step: Vec<f64> = state.v.iter().map(|v| v * eps).collect();
         retract(self.model, state, &step, &mut s);
         s.t = t;
-        let bad = assemble(self.model, &s, &mut self.ws, &mut self.forces, out, None);
+        let bad = assemble(
+            self.model,
+            &self.params,
+            &s,
+            &mut self.ws,
+            &mut self.forces,
+            out,
+            None,
+        );
         match bad {
             Some(e) => Err(self.not_finite(t, 0, e)),
             None => Ok(()),
@@ -373,23 +363,6 @@ impl<'m> GeneralizedAlpha<'m> {
         Ok((0..n)
             .map(|i| (p[i] - 2.0 * z[i] + m[i]) / (eps * eps))
             .collect())
-    }
-
-    /// Largest weighted entries of a vector of unknowns, for diagnostics.
-    fn worst(&self, values: &[f64], weights: impl Fn(usize) -> f64) -> Vec<Contributor> {
-        let mut idx: Vec<(usize, f64)> = values
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (i, (v / weights(i)).abs()))
-            .collect();
-        idx.sort_by(|a, b| b.1.total_cmp(&a.1));
-        idx.into_iter()
-            .take(3)
-            .map(|(i, v)| Contributor {
-                equation: self.model.describe_unknown(i),
-                value: v,
-            })
-            .collect()
     }
 
     /// One step of size `h` from `state` (which must hold a consistent state at `t_n`).
@@ -458,6 +431,7 @@ impl<'m> GeneralizedAlpha<'m> {
             if !assembled {
                 let bad = assemble(
                     model,
+                    &self.params,
                     state,
                     &mut self.ws,
                     &mut self.forces,
@@ -584,35 +558,35 @@ impl<'m> GeneralizedAlpha<'m> {
     }
 
     fn accept(&mut self, state: &mut State) -> Result<(), SolveError> {
-        self.model.commit_memory(state);
+        self.model.commit_memory(&self.params, state);
         self.stats.steps += 1;
         Ok(())
     }
 
     /// Local error estimate of the last step (weighted max norm; <= 1 is within tolerance):
     /// the Newmark-family displacement error `(beta - 1/6) h^2 (vdot_{n+1} - vdot_n)`.
-    fn local_error(
-        &self,
-        state: &State,
-        h: f64,
-        a: &AdaptiveStep,
-    ) -> (f64, Vec<Contributor>, Vec<usize>) {
+    fn local_error(&self, state: &State, h: f64, a: &AdaptiveStep) -> f64 {
         let c = (self.beta - 1.0 / 6.0).abs() * h * h;
-        let n_dof = self.model.n_dof();
-        let mut errs = vec![0.0; n_dof];
         let mut worst: f64 = 0.0;
-        for i in 0..n_dof {
+        for i in 0..self.model.n_dof() {
             let e = c * (state.vdot[i] - self.prev.vdot[i]);
             let w = a.abs_tol + a.rel_tol * (h * self.dq[i]).abs();
-            errs[i] = e / w;
-            worst = worst.max(errs[i].abs());
+            worst = worst.max((e / w).abs());
         }
-        let top = super::diagnose::largest(&errs, |_| 1.0, 3);
-        (
-            worst,
-            self.worst(&errs, |_| 1.0),
-            top.into_iter().map(|(i, _)| i).collect(),
-        )
+        worst
+    }
+
+    /// The DOFs with the largest local errors of the last step (for the report of a step
+    /// size that cannot be reduced further; only then is the ranking worth its sort).
+    fn local_error_ranking(&self, state: &State, h: f64, a: &AdaptiveStep) -> Vec<(usize, f64)> {
+        let c = (self.beta - 1.0 / 6.0).abs() * h * h;
+        let errs: Vec<f64> = (0..self.model.n_dof())
+            .map(|i| {
+                c * (state.vdot[i] - self.prev.vdot[i])
+                    / (a.abs_tol + a.rel_tol * (h * self.dq[i]).abs())
+            })
+            .collect();
+        super::diagnose::largest(&errs, |_| 1.0, 3)
     }
 
     /// Integrate from `state.t` to `t_end`, calling `observer` after every accepted step.
@@ -643,7 +617,7 @@ impl<'m> GeneralizedAlpha<'m> {
                     } else {
                         t0 + n as f64 * h
                     };
-                    if !observer.observe(self.model, state) {
+                    if !observer.observe(self.model, &self.params, state) {
                         break;
                     }
                 }
@@ -655,8 +629,15 @@ impl<'m> GeneralizedAlpha<'m> {
                     let it0 = self.stats.iterations;
                     match self.step(state, h_try) {
                         Ok(()) => {
-                            let (err, worst, unknowns) = self.local_error(state, h_try, &a);
+                            let err = self.local_error(state, h_try, &a);
                             if err > 1.0 {
+                                // the ranking of the rejected step, at its state, only when
+                                // it is reported
+                                let top = if h_try <= a.h_min {
+                                    self.local_error_ranking(state, h_try, &a)
+                                } else {
+                                    Vec::new()
+                                };
                                 // reject: back to the previous state
                                 state.clone_from(&self.prev);
                                 self.stats.steps -= 1;
@@ -664,6 +645,15 @@ impl<'m> GeneralizedAlpha<'m> {
                                 h = (h_try * (0.9 * err.powf(-1.0 / 3.0)).max(0.2))
                                     .max(a.h_min * 0.999);
                                 if h_try <= a.h_min {
+                                    let worst = top
+                                        .iter()
+                                        .map(|&(i, value)| Contributor {
+                                            equation: self.model.describe_unknown(i),
+                                            value,
+                                        })
+                                        .collect();
+                                    let unknowns: Vec<usize> =
+                                        top.iter().map(|&(i, _)| i).collect();
                                     return Err(SolveError::StepSizeUnderflow {
                                         t: state.t,
                                         h: h_try,
@@ -687,7 +677,7 @@ impl<'m> GeneralizedAlpha<'m> {
                             if f > 1.5 {
                                 h = (h_try * f).min(a.h_max);
                             }
-                            if !observer.observe(self.model, state) {
+                            if !observer.observe(self.model, &self.params, state) {
                                 break;
                             }
                         }

@@ -9,7 +9,9 @@ use super::chock::Preloads;
 use super::pose::x_to;
 use super::validate::table;
 use super::*;
-use crate::elements::bushing::Bushing;
+use crate::elements::bushing::{
+    BearingParams, Bushing, BushingForm, CouplingJointParams, IsolatorDamping, IsolatorParams,
+};
 use crate::elements::constraint::fixed::FixedJoint;
 use crate::elements::constraint::revolute::RevoluteJoint;
 use crate::elements::constraint::speed::{SpeedConstraint, SpeedProfile};
@@ -338,15 +340,8 @@ impl ModelSpec {
         }
         for s in &self.bearings {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            let (kr, ka, kt) = (s.radial_stiffness, s.axial_stiffness, s.tilt_stiffness);
-            let (cr, ca, ct) = (s.radial_damping, s.axial_damping, s.tilt_damping);
             locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            b.add_connector(
-                Bushing::new(&s.name, &a, &c)
-                    .stiffness_diag([ka, kr, kr, 0.0, kt, kt])
-                    .damping_diag([ca, cr, cr, 0.0, ct, ct])
-                    .free_spin(0),
-            );
+            b.add_connector(Bushing::bearing(&s.name, &a, &c, s.params()));
         }
         for s in &self.torsional_springs {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
@@ -383,27 +378,13 @@ impl ModelSpec {
             }
             let pose = mount_frame(&fr, m);
             let (g, c) = attach_pair(&mut b, &m.name, GROUND, &m.body, &pose);
-            let (k, d) = mount_coefficients(m);
             let preload = preloads.get(&m.name).copied().unwrap_or([0.0; 6]);
-            b.add_connector(
-                Bushing::new(&m.name, &g, &c)
-                    .stiffness_diag(k)
-                    .damping_diag(d)
-                    .preload(preload)
-                    .with_kind("isolator"),
-            );
+            b.add_connector(Bushing::isolator(&m.name, &g, &c, m.params()).preload(preload));
         }
         for s in &self.coupling_joints {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            let (k, d) = coupling_coefficients(s);
             locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            b.add_connector(
-                Bushing::new(&s.name, &a, &c)
-                    .stiffness_diag(k)
-                    .damping_diag(d)
-                    .free_spin(0)
-                    .with_kind("coupling_joint"),
-            );
+            b.add_connector(Bushing::coupling_joint(&s.name, &a, &c, s.params()));
         }
         for s in &self.couplings {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
@@ -491,25 +472,61 @@ pub(super) fn mount_frame(fr: &Frames, m: &MountSpec) -> Isometry3<f64> {
 }
 
 /// Stiffness and damping diagonals of a mount (isolator frame, x = axis): translational
-/// only, `[K_a, K_r, K_r, 0, 0, 0]`.
+/// only, `[K_a, K_r, K_r, 0, 0, 0]` (the element's own formula, [`BushingForm::diagonals`]).
 pub(super) fn mount_coefficients(m: &MountSpec) -> ([f64; 6], [f64; 6]) {
-    let (ka, kr) = (m.axial_stiffness, m.radial_stiffness);
-    let (da, dr) = match m.damping {
-        MountDampingSpec::Coefficients { axial, radial } => (axial, radial),
-        MountDampingSpec::Time(t) => (t * ka, t * kr),
-    };
-    ([ka, kr, kr, 0.0, 0.0, 0.0], [da, dr, dr, 0.0, 0.0, 0.0])
+    diagonals(BushingForm::Isolator(m.params()))
 }
 
-/// Bushing diagonals of a coupling joint (seed 002 section 3.3): two bending springs
-/// `K_bend` a distance `L` apart in series with the axial spring give
+/// Bushing diagonals of a coupling joint (reduction-gear paper, section 3.3): two bending
+/// springs `K_bend` a distance `L` apart in series with the axial spring give
 /// `[K_ax, K_bend/(2 L^2), K_bend/(2 L^2), 0, K_bend/2, K_bend/2]`, free in torsion.
 pub fn coupling_coefficients(c: &CouplingJointSpec) -> ([f64; 6], [f64; 6]) {
-    let kl = c.bending_stiffness / (2.0 * c.length * c.length);
-    let kr = c.bending_stiffness / 2.0;
-    let (ct, cr) = (c.translational_damping, c.rotational_damping);
-    (
-        [c.axial_stiffness, kl, kl, 0.0, kr, kr],
-        [ct, ct, ct, 0.0, cr, cr],
-    )
+    diagonals(BushingForm::CouplingJoint(c.params()))
+}
+
+fn diagonals(form: BushingForm) -> ([f64; 6], [f64; 6]) {
+    form.diagonals().unwrap_or(([0.0; 6], [0.0; 6]))
+}
+
+impl BearingSpec {
+    /// The bearing's element parameters.
+    pub fn params(&self) -> BearingParams {
+        BearingParams {
+            radial_stiffness: self.radial_stiffness,
+            axial_stiffness: self.axial_stiffness,
+            radial_damping: self.radial_damping,
+            axial_damping: self.axial_damping,
+            tilt_stiffness: self.tilt_stiffness,
+            tilt_damping: self.tilt_damping,
+        }
+    }
+}
+
+impl MountSpec {
+    /// The isolator's element parameters.
+    pub fn params(&self) -> IsolatorParams {
+        IsolatorParams {
+            axial_stiffness: self.axial_stiffness,
+            radial_stiffness: self.radial_stiffness,
+            damping: match self.damping {
+                MountDampingSpec::Coefficients { axial, radial } => {
+                    IsolatorDamping::Coefficients { axial, radial }
+                }
+                MountDampingSpec::Time(t) => IsolatorDamping::Time(t),
+            },
+        }
+    }
+}
+
+impl CouplingJointSpec {
+    /// The coupling joint's element parameters.
+    pub fn params(&self) -> CouplingJointParams {
+        CouplingJointParams {
+            axial_stiffness: self.axial_stiffness,
+            bending_stiffness: self.bending_stiffness,
+            length: self.length,
+            translational_damping: self.translational_damping,
+            rotational_damping: self.rotational_damping,
+        }
+    }
 }
