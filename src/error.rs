@@ -14,6 +14,9 @@ pub enum Error {
     /// A model description (scenario data) is invalid.
     #[error(transparent)]
     Spec(#[from] crate::spec::SpecError),
+    /// A parameter cannot be found or set.
+    #[error(transparent)]
+    Param(#[from] crate::model::ParamError),
 }
 
 /// A model that cannot be compiled.

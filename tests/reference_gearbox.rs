@@ -58,7 +58,10 @@ fn hard_mounted_steady_state() {
     for q in &mut spec.quill_shafts {
         q.damping_time = 0.0;
     }
-    let m = spec.to_builder().unwrap().compile().unwrap();
+    let m = driveline::analyses::chock::builder(&spec)
+        .unwrap()
+        .compile()
+        .unwrap();
     let mut s = State::initial(&m);
     SteadyOptions::default()
         .solve(&m, &m.params(), &mut s)
@@ -112,7 +115,10 @@ fn second_stage_shares_torque_by_symmetry_without_gravity() {
     // the input shafts turn the same way, so left and right are not mirror images).
     let mut spec = ReferenceGearbox::hard().spec();
     spec.gravity = [0.0; 3];
-    let m = spec.to_builder().unwrap().compile().unwrap();
+    let m = driveline::analyses::chock::builder(&spec)
+        .unwrap()
+        .compile()
+        .unwrap();
     let mut s = State::initial(&m);
     SteadyOptions::default()
         .solve(&m, &m.params(), &mut s)

@@ -61,7 +61,10 @@ fn chocked_block_stays_at_its_installed_position() {
     for m in &mut free.mounts {
         m.chocked = false;
     }
-    let model = free.to_builder().unwrap().compile().unwrap();
+    let model = driveline::analyses::chock::builder(&free)
+        .unwrap()
+        .compile()
+        .unwrap();
     let (dp, _) = pose_change(&model, &static_state(&model), "case");
     assert!(dp > 1e-4, "unchocked sag {dp}");
 }
@@ -106,7 +109,10 @@ fn unchocked_symmetric_block_sags_by_weight_over_stiffness() {
             false,
         ));
     }
-    let model = s.to_builder().unwrap().compile().unwrap();
+    let model = driveline::analyses::chock::builder(&s)
+        .unwrap()
+        .compile()
+        .unwrap();
     let st = static_state(&model);
     let id = model.node_id("case").unwrap();
     let z = st.rigid[model.nodes()[id.index()].config_offset].position.z;
@@ -146,7 +152,10 @@ fn chocked_preload_carries_moments_of_an_offset_load() {
         s.mounts
             .push(mount(&format!("iso{i}"), "case", *p, *a, true));
     }
-    let model = s.to_builder().unwrap().compile().unwrap();
+    let model = driveline::analyses::chock::builder(&s)
+        .unwrap()
+        .compile()
+        .unwrap();
     let st = static_state(&model);
     let (dp, dr) = pose_change(&model, &st, "case");
     eprintln!("offset chocked: displacement {dp:.3e} m, rotation {dr:.3e} rad");

@@ -169,7 +169,10 @@ fn hard_mounted_counterpart_loads_match_the_reference_scenario() {
         driveline::analyses::synthesis::hard_mounted(&ReferenceGearbox::resilient().spec(), "case")
             .unwrap();
     let loads = |spec: &driveline::spec::ModelSpec| {
-        let m = spec.to_builder().unwrap().compile().unwrap();
+        let m = driveline::analyses::chock::builder(&spec)
+            .unwrap()
+            .compile()
+            .unwrap();
         let mut s = State::initial(&m);
         SteadyOptions::default()
             .solve(&m, &m.params(), &mut s)

@@ -524,8 +524,7 @@ pub fn suspension_comparison(
         scenario: name.clone(),
         why: e,
     };
-    let model = spec
-        .to_builder()
+    let model = crate::analyses::chock::builder(spec)
         .map_err(|e| model_err(e.to_string()))?
         .compile()
         .map_err(|e| model_err(e.to_string()))?;

@@ -245,8 +245,7 @@ pub fn hard_mounted(spec: &ModelSpec, body: &str) -> Result<ModelSpec, Suspensio
 }
 
 fn solve(spec: &ModelSpec) -> Result<(Model, Params, State), SuspensionFullError> {
-    let model = spec
-        .to_builder()
+    let model = crate::analyses::chock::builder(spec)
         .map_err(|e| SuspensionFullError::Model {
             scenario: spec.name.clone(),
             why: e.to_string(),

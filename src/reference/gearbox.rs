@@ -240,7 +240,7 @@ impl ReferenceGearbox {
 
     /// The model, at full power with every rotating part at its nominal speed.
     pub fn build(&self) -> Result<Model, Error> {
-        Ok(self.spec().to_builder()?.compile()?)
+        Ok(crate::analyses::chock::builder(&self.spec())?.compile()?)
     }
 
     /// The scenario description.

@@ -37,10 +37,10 @@
 //! let mut base = State::initial(&model);
 //! base.v[3] = 200.0;
 //! base.v[9] = -50.0;
-//! solve_steady(&model, &mut base, SteadyOptions::default()).unwrap();
+//! SteadyOptions::default().solve(&model, &model.params(), &mut base).unwrap();
 //! let mut opts = CampbellOptions::new("pinion", CampbellOptions::rpm_range(0.0, 8000.0, 9));
 //! opts.orders = vec![ExcitationOrder::once_per_revolution("pinion")];
-//! let diagram = campbell(&model, &base, &opts).unwrap();
+//! let diagram = opts.run(&model, &model.params(), &base).unwrap();
 //! assert_eq!(diagram.speeds_rpm.len(), 9);
 //! // the 10 oscillatory modes of the pair, each followed over the whole sweep
 //! assert_eq!(diagram.tracks.len(), 10);

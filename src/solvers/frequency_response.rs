@@ -34,11 +34,10 @@
 //! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
-//! let lin = linearize(&model, &State::initial(&model), &LinearizeOptions::default()).unwrap();
+//! let lin = LinearizeOptions::default().linearize(&model, &model.params(), &State::initial(&model)).unwrap();
 //! let load = HarmonicLoad::torque("pinion", [1.0, 0.0, 0.0], LoadFrame::Global);
 //! let out = Response::element("pinion_fore_bearing", "force_z_n");
-//! let frf = frequency_response(&model, &lin, &[load], &[out], &linear_grid(10.0, 2000.0, 50),
-//!     &FrfOptions::default()).unwrap();
+//! let frf = FrfOptions::default().response(&model, &lin, &[load], &[out], &linear_grid(10.0, 2000.0, 50)).unwrap();
 //! assert_eq!(frf.responses[0].magnitude.len(), 50);
 //! assert!(frf.responses[0].magnitude.iter().all(|m| m.is_finite()));
 //! ```

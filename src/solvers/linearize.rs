@@ -50,7 +50,7 @@
 //! guess.v[3] = 200.0;
 //! guess.v[9] = -50.0;
 //! let (lin, report) =
-//!     linearize_steady(&model, &guess, &SteadyOptions::default(), &LinearizeOptions::default())
+//!     LinearizeOptions::default().at_steady_state(&model, &model.params(), &guess, &SteadyOptions::default())
 //!         .unwrap();
 //! assert!(report.speed_scale > 0.0);
 //! assert_eq!(lin.n_dof(), 12);

@@ -34,8 +34,8 @@
 //! use driveline::model::State;
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
-//! let lin = linearize(&model, &State::initial(&model), &LinearizeOptions::default()).unwrap();
-//! let set = modes(&lin, &ModalOptions::default()).unwrap();
+//! let lin = LinearizeOptions::default().linearize(&model, &model.params(), &State::initial(&model)).unwrap();
+//! let set = ModalOptions::default().modes(&lin).unwrap();
 //! // 12 DOFs: one rigid motion (the train turning as a whole), 10 damped oscillations and
 //! // the pinion's critically damped axial mode (two real eigenvalues)
 //! assert_eq!(set.rigid_count(), 1);

@@ -89,7 +89,7 @@
 //! state.v[model.nodes()[g.index()].dof_offset + 3] = -50.0;
 //! let channels = [SensorSpec::Element { element: "mesh".into(), quantity: "mesh_force_n".into() }];
 //! let opts = PeriodicOptions { steps_per_period: 32, ..PeriodicOptions::default() };
-//! let sol = periodic_steady_state(&model, &mut state, &Cycle::mesh("pinion", 25), &channels, opts)
+//! let sol = opts.solve(&model, &model.params(), &mut state, &Cycle::mesh("pinion", 25), &channels)
 //!     .unwrap();
 //! let force = sol.channel("mesh.mesh_force_n").unwrap();
 //! assert!((sol.reference_speed - 400.0).abs() < 0.1); // mean pinion speed, rad/s
