@@ -319,13 +319,6 @@ fn assert_close(what: &str, got: f64, want: f64) {
     );
 }
 
-#[track_caller]
-fn assert_close3(what: &str, got: [f64; 3], want: [f64; 3]) {
-    for i in 0..3 {
-        assert_close(&format!("{what}[{i}]"), got[i], want[i]);
-    }
-}
-
 fn deg(x: f64) -> f64 {
     x * PI / 180.0
 }
@@ -1331,6 +1324,12 @@ fn uuv_discretisation_and_settings() {
     doc.expect(t, "largest slice", v, &[LARGEST_SLICE_MM]);
 
     let s = scenario("uuv_shaft");
+    // every node of the file is listed in the document, in X order (exact: file literals)
+    let mut xs: Vec<f64> = s.bodies.iter().map(|b| b.pose.xyz[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    let (drive_xs, stern_xs): (Vec<f64>, Vec<f64>) = xs.iter().partition(|&&x| x <= HUBS[0].5);
+    doc.expect_list("shaft nodes", "drive shaft", "node X (m)", &drive_xs);
+    doc.expect_list("shaft nodes", "stern shaft", "node X (m)", &stern_xs);
     let drive = s
         .bodies
         .iter()
