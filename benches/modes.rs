@@ -71,8 +71,10 @@ fn gear_pair_steady() -> (Model, State) {
         .compile()
         .expect("gear pair compiles");
     let mut s = State::initial(&model);
-    s.v[3] = 200.0;
-    s.v[9] = -50.0;
+    s.set_angular_velocity(&model, "pinion", [200.0, 0.0, 0.0])
+        .unwrap();
+    s.set_angular_velocity(&model, "gear", [-50.0, 0.0, 0.0])
+        .unwrap();
     SteadyOptions::default()
         .solve(&model, &model.params(), &mut s)
         .expect("steady state");

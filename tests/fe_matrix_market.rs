@@ -3,7 +3,8 @@
 
 use driveline::fe;
 use driveline::fe::matrix_market::Symmetry;
-use driveline::fe::{DofMask, EigenOptions, FeError, matrix_market as mm};
+use driveline::fe::{DofMask, EigenOptions, FeError};
+use driveline::io::matrix_market as mm;
 use driveline::reference::shaft_line;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
@@ -128,7 +129,7 @@ fn dense_and_general_formats_and_the_compact_map() {
     }
     let text =
         "%%MatrixMarket matrix coordinate real general\n% c\n2 2 3\n1 1 1.5\n2 1 -2\n2 2 4e0\n";
-    let d = mm::parse_matrix(text, Path::new("t.mtx"))
+    let d = fe::matrix_market::parse_matrix(text, Path::new("t.mtx"))
         .unwrap()
         .to_dense();
     assert_eq!(
@@ -136,11 +137,13 @@ fn dense_and_general_formats_and_the_compact_map() {
         (1.5, -2.0, 0.0, 4.0)
     );
     let skew = "%%MatrixMarket matrix coordinate real skew-symmetric\n2 2 1\n2 1 3\n";
-    let d = mm::parse_matrix(skew, Path::new("g.mtx"))
+    let d = fe::matrix_market::parse_matrix(skew, Path::new("g.mtx"))
         .unwrap()
         .to_dense();
     assert_eq!((d[(1, 0)], d[(0, 1)]), (3.0, -3.0));
-    let map = mm::parse_dof_map("node 7 0 0 0 a\nnode 9 1 0 0 b\n", Path::new("m.txt")).unwrap();
+    let map =
+        fe::matrix_market::parse_dof_map("node 7 0 0 0 a\nnode 9 1 0 0 b\n", Path::new("m.txt"))
+            .unwrap();
     assert_eq!(map.rows.len(), 12);
     assert_eq!(map.rows[6].unwrap().dof, 0);
     assert_eq!(map.nodes[map.rows[6].unwrap().node].id, 9);
@@ -148,7 +151,7 @@ fn dense_and_general_formats_and_the_compact_map() {
 }
 
 fn parse_err(text: &str) -> (usize, String) {
-    match mm::parse_matrix(text, Path::new("bad.mtx")) {
+    match fe::matrix_market::parse_matrix(text, Path::new("bad.mtx")) {
         Err(FeError::Parse {
             file,
             line,
@@ -196,7 +199,7 @@ fn bad_files_are_typed_errors_with_line_numbers() {
         parse_err("%%MatrixMarket matrix coordinate real general\n1 1 1\n1 1 NaN\n").0,
         3
     );
-    let map_err = |t: &str| match mm::parse_dof_map(t, Path::new("m.txt")) {
+    let map_err = |t: &str| match fe::matrix_market::parse_dof_map(t, Path::new("m.txt")) {
         Err(FeError::Parse { line, .. }) => line,
         other => panic!("{other:?}"),
     };
@@ -243,7 +246,7 @@ proptest! {
             "",
         ];
         let text = format!("{}{}", heads[header], body);
-        let _ = mm::parse_matrix(&text, Path::new("p.mtx"));
-        let _ = mm::parse_dof_map(&body, Path::new("p.txt"));
+        let _ = fe::matrix_market::parse_matrix(&text, Path::new("p.mtx"));
+        let _ = fe::matrix_market::parse_dof_map(&body, Path::new("p.txt"));
     }
 }

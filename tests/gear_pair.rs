@@ -128,8 +128,10 @@ fn direct_steady_state_equals_settled_time_integration() {
     )
     .unwrap();
     let mut sd = State::initial(&m);
-    sd.v[3] = 400.0;
-    sd.v[9] = -100.0;
+    sd.set_angular_velocity(&m, "pinion", [400.0, 0.0, 0.0])
+        .unwrap();
+    sd.set_angular_velocity(&m, "gear", [-100.0, 0.0, 0.0])
+        .unwrap();
     SteadyOptions::default()
         .solve(&m, &m.params(), &mut sd)
         .unwrap();

@@ -191,8 +191,10 @@ fn gear_pair_campbell_is_consistent_with_direct_modes_and_serialises() {
     let gp = GearPair::benchmark();
     let model = gp.builder().compile().unwrap();
     let mut base = State::initial(&model);
-    base.v[3] = 200.0;
-    base.v[9] = -50.0;
+    base.set_angular_velocity(&model, "pinion", [200.0, 0.0, 0.0])
+        .unwrap();
+    base.set_angular_velocity(&model, "gear", [-50.0, 0.0, 0.0])
+        .unwrap();
     SteadyOptions::default()
         .solve(&model, &model.params(), &mut base)
         .unwrap();

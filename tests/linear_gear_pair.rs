@@ -244,8 +244,10 @@ fn pair_with_load(
 fn steady_pair(gp: &GearPair) -> (Model, State) {
     let model = gp.builder().compile().unwrap();
     let mut base = State::initial(&model);
-    base.v[3] = 200.0;
-    base.v[9] = -50.0;
+    base.set_angular_velocity(&model, "pinion", [200.0, 0.0, 0.0])
+        .unwrap();
+    base.set_angular_velocity(&model, "gear", [-50.0, 0.0, 0.0])
+        .unwrap();
     SteadyOptions::default()
         .solve(&model, &model.params(), &mut base)
         .unwrap();

@@ -25,10 +25,10 @@
 //!
 //! Module paths may move; all imports are here.
 
-use driveline::analyses::uuv::TABLE2;
 use driveline::elements::bearing::hertz_ball::{Arrangement, BallBearing};
 use driveline::io::scenario::Scenario;
-use driveline::model::spec::{
+use driveline::reference::uuv::TABLE2;
+use driveline::spec::{
     BallBearingSource, BodySpec, CouplingKindSpec, FlanksSpec, FlexModelSpec, GeometrySpec,
     HelixSpec, InertialSpec, InterfaceConnection, JointKind, LoadFrameSpec, LoadKind, MassSpec,
     MeshDampingSpec, MeshKind, MeshStiffnessSpec, ModeSelection, ModelSpec, MountDampingSpec,

@@ -14,7 +14,7 @@ fn scenario_files_are_the_reference_spec() {
         let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{}.urdf", g.name()));
         let mut from_file = Scenario::from_file(&p).unwrap().spec;
         let code = g.spec();
-        from_file.asset_root = code.asset_root.clone();
+        from_file.assets = code.assets.clone();
         assert_eq!(
             from_file,
             code,
@@ -23,7 +23,7 @@ fn scenario_files_are_the_reference_spec() {
         );
         // and the embedded copy is the file
         let mut embedded = Scenario::builtin(g.name()).unwrap().unwrap().spec;
-        embedded.asset_root = code.asset_root.clone();
+        embedded.assets = code.assets.clone();
         assert_eq!(embedded, code);
     }
 }

@@ -2,11 +2,20 @@
 //! cylinder (vs solid minus bore, computed by parry), closed meshes read from OBJ and STL,
 //! and the same shapes placed in a link through a scenario.
 
+use driveline::io::assets::FileAssets;
 use driveline::io::scenario::Scenario;
-use driveline::spec::mass_properties::{MassProperties, read_mesh};
+use driveline::spec::AssetSource;
+use driveline::spec::mass_properties::{MassProperties, TriangleMesh};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 use std::path::Path;
+
+/// A mesh of the test assets, read through the scenario reader's asset source.
+fn read_mesh(file: &str) -> TriangleMesh {
+    FileAssets::new(Some(assets().to_path_buf()))
+        .mesh(file)
+        .unwrap()
+}
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
@@ -86,7 +95,7 @@ fn closed_box_mesh_from_obj_and_stl_matches_closed_form() {
     let (a, b, c) = (1.0, 2.0, 3.0);
     let m = RHO * a * b * c;
     for f in ["box_1x2x3.obj", "box_1x2x3.stl"] {
-        let (v, t) = read_mesh(&assets().join(f)).unwrap();
+        let (v, t) = read_mesh(f);
         assert_eq!((v.len(), t.len()), (8, 12), "{f}");
         let p = MassProperties::mesh(RHO, f, &v, &t).unwrap();
         // vertices are exact in f32, so only the integration's round-off remains
@@ -110,12 +119,12 @@ fn closed_box_mesh_from_obj_and_stl_matches_closed_form() {
 
 #[test]
 fn open_or_inward_meshes_are_rejected() {
-    let (v, t) = read_mesh(&assets().join("box_inward.obj")).unwrap();
+    let (v, t) = read_mesh("box_inward.obj");
     let e = MassProperties::mesh(RHO, "box_inward.obj", &v, &t)
         .unwrap_err()
         .to_string();
     assert!(e.contains("wound inward"), "{e}");
-    let (v, t) = read_mesh(&assets().join("box_open.obj")).unwrap();
+    let (v, t) = read_mesh("box_open.obj");
     let e = MassProperties::mesh(RHO, "box_open.obj", &v, &t)
         .unwrap_err()
         .to_string();

@@ -2,7 +2,7 @@
 //! `node <id> <x> <y> <z> [name]` lines, then one `<id> <dof>` (or `modal`) line per matrix row.
 
 use super::error::{FeError, FeResult};
-use super::matrix_market::{perr, read_text, write_text};
+use super::matrix_market::perr;
 use super::system::{DofId, FeNode, FeSystem};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -14,12 +14,6 @@ pub struct DofMap {
     pub nodes: Vec<FeNode>,
     /// Per row: node index into `nodes` and local DOF, or `None` for a modal coordinate.
     pub rows: Vec<Option<DofId>>,
-}
-
-/// Reads a DOF map file (format in the module doc).
-pub fn read_dof_map(path: impl AsRef<Path>) -> FeResult<DofMap> {
-    let path = path.as_ref();
-    parse_dof_map(&read_text(path)?, path)
 }
 
 /// Parses DOF-map text; `path` only labels errors.
@@ -132,14 +126,14 @@ pub fn parse_dof_map(text: &str, path: &Path) -> FeResult<DofMap> {
     Ok(DofMap { nodes, rows })
 }
 
-/// Writes the DOF map of a system (node lines with positions and names, then one line per
+/// The DOF map of a system as text (node lines with positions and names, then one line per
 /// DOF). Names with white space are rejected.
-pub fn write_dof_map(path: impl AsRef<Path>, system: &FeSystem) -> FeResult<()> {
+pub fn format_dof_map(system: &FeSystem) -> FeResult<String> {
     let rows: Vec<Option<DofId>> = system.dofs().iter().map(|&d| Some(d)).collect();
-    write_map(path.as_ref(), system.nodes(), &rows)
+    format_map(system.nodes(), &rows)
 }
 
-pub(crate) fn write_map(path: &Path, nodes: &[FeNode], rows: &[Option<DofId>]) -> FeResult<()> {
+pub(crate) fn format_map(nodes: &[FeNode], rows: &[Option<DofId>]) -> FeResult<String> {
     let mut t = String::from(
         "% driveline DOF map: 'node <id> <x> <y> <z> [name]', then one '<id> <dof>' (or 'modal') per matrix row\n",
     );
@@ -167,5 +161,5 @@ pub(crate) fn write_map(path: &Path, nodes: &[FeNode], rows: &[Option<DofId>]) -
             None => t.push_str("modal\n"),
         }
     }
-    write_text(path, &t)
+    Ok(t)
 }

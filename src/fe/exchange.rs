@@ -1,66 +1,58 @@
-//! Export and import of whole models (full or reduced) as Matrix Market files plus a DOF
-//! map (formats in [`super::matrix_market`]).
+//! Export and import of whole models (full or reduced) as Matrix Market text plus a DOF
+//! map (formats in [`super::matrix_market`]); `io::matrix_market` reads and writes the
+//! files.
 
-use super::dof_map::{read_dof_map, write_dof_map, write_map};
+use super::dof_map::{format_dof_map, format_map, parse_dof_map};
 use super::error::{FeError, FeResult};
-use super::matrix_market::{Symmetry, perr, read_matrix, write_dense, write_sparse};
+use super::matrix_market::{Symmetry, format_dense, format_sparse, parse_matrix, perr};
 use super::reduced::{Basis, InterfaceNode, ReducedModel};
 use super::system::{DofId, FeNode, FeSystem};
 use faer::Mat;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// Paths of an exported model: `<stem>_K.mtx`, `<stem>_M.mtx`, `<stem>_G.mtx` (if any),
-/// `<stem>_dofs.txt`.
+/// The text of an exported model: Matrix Market K and M, G (if any), and the DOF map.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ExportedFiles {
+pub struct ExportedText {
     /// Stiffness.
-    pub k: PathBuf,
+    pub k: String,
     /// Mass.
-    pub m: PathBuf,
-    /// Gyroscopic (per unit spin), if written.
-    pub g: Option<PathBuf>,
+    pub m: String,
+    /// Gyroscopic (per unit spin), if any.
+    pub g: Option<String>,
     /// DOF map.
-    pub dofs: PathBuf,
+    pub dofs: String,
 }
 
-fn paths(dir: &Path, stem: &str, with_g: bool) -> ExportedFiles {
-    ExportedFiles {
-        k: dir.join(format!("{stem}_K.mtx")),
-        m: dir.join(format!("{stem}_M.mtx")),
-        g: with_g.then(|| dir.join(format!("{stem}_G.mtx"))),
-        dofs: dir.join(format!("{stem}_dofs.txt")),
-    }
+/// A text to import and the name that labels its errors (usually its file).
+#[derive(Debug, Clone, Copy)]
+pub struct Source<'a> {
+    /// The text.
+    pub text: &'a str,
+    /// Where it comes from.
+    pub label: &'a Path,
 }
 
 /// Exports a full system: K and M symmetric, G skew-symmetric, and the DOF map.
-pub fn export_system(
-    system: &FeSystem,
-    dir: impl AsRef<Path>,
-    stem: &str,
-) -> FeResult<ExportedFiles> {
-    let p = paths(dir.as_ref(), stem, system.g().is_some());
-    write_sparse(
-        &p.k,
-        system.k(),
-        Symmetry::Symmetric,
-        "stiffness K (driveline fe)",
-    )?;
-    write_sparse(
-        &p.m,
-        system.m(),
-        Symmetry::Symmetric,
-        "mass M (driveline fe)",
-    )?;
-    if let (Some(g), Some(path)) = (system.g(), &p.g) {
-        write_sparse(
-            path,
-            g,
-            Symmetry::SkewSymmetric,
-            "gyroscopic G per unit spin (driveline fe)",
-        )?;
-    }
-    write_dof_map(&p.dofs, system)?;
-    Ok(p)
+pub fn export_system(system: &FeSystem) -> FeResult<ExportedText> {
+    Ok(ExportedText {
+        k: format_sparse(
+            system.k(),
+            Symmetry::Symmetric,
+            "stiffness K (driveline fe)",
+        )?,
+        m: format_sparse(system.m(), Symmetry::Symmetric, "mass M (driveline fe)")?,
+        g: system
+            .g()
+            .map(|g| {
+                format_sparse(
+                    g,
+                    Symmetry::SkewSymmetric,
+                    "gyroscopic G per unit spin (driveline fe)",
+                )
+            })
+            .transpose()?,
+        dofs: format_dof_map(system)?,
+    })
 }
 
 /// Imports a full model: K, M (and optionally G) files and a DOF map without `modal` rows.
@@ -68,12 +60,12 @@ pub fn export_system(
 /// [`FeSystem::set_gravity`]. The result can be analysed and reduced like a native model
 /// (section forces are not available: there are no beam elements).
 pub fn import_system(
-    k: impl AsRef<Path>,
-    m: impl AsRef<Path>,
-    g: Option<&Path>,
-    dof_map: impl AsRef<Path>,
+    k: Source<'_>,
+    m: Source<'_>,
+    g: Option<Source<'_>>,
+    dof_map: Source<'_>,
 ) -> FeResult<FeSystem> {
-    let map = read_dof_map(dof_map.as_ref())?;
+    let map = parse_dof_map(dof_map.text, dof_map.label)?;
     let dofs: Vec<DofId> = map
         .rows
         .iter()
@@ -81,7 +73,7 @@ pub fn import_system(
         .map(|(i, r)| {
             r.ok_or_else(|| {
                 perr(
-                    dof_map.as_ref(),
+                    dof_map.label,
                     0,
                     format!(
                         "row {} is 'modal': a full model has physical DOFs only",
@@ -91,10 +83,10 @@ pub fn import_system(
             })
         })
         .collect::<FeResult<_>>()?;
-    let ks = read_matrix(k.as_ref())?.to_sparse()?;
-    let ms = read_matrix(m.as_ref())?.to_sparse()?;
+    let ks = parse_matrix(k.text, k.label)?.to_sparse()?;
+    let ms = parse_matrix(m.text, m.label)?.to_sparse()?;
     let gs = match g {
-        Some(p) => Some(read_matrix(p)?.to_sparse()?),
+        Some(g) => Some(parse_matrix(g.text, g.label)?.to_sparse()?),
         None => None,
     };
     let n = dofs.len();
@@ -112,37 +104,30 @@ pub fn import_system(
 
 /// Exports a reduced model: dense M_r, K_r (symmetric), G_r (skew) in array format and a
 /// DOF map (boundary rows with node ids, `modal` for the other coordinates).
-pub fn export_reduced(
-    reduced: &ReducedModel,
-    dir: impl AsRef<Path>,
-    stem: &str,
-) -> FeResult<ExportedFiles> {
+pub fn export_reduced(reduced: &ReducedModel) -> FeResult<ExportedText> {
     if reduced.basis() != Basis::CraigBampton {
         return Err(FeError::NotAvailable(
             "export of an orthonormalised basis (its coordinates are not interface DOFs)".into(),
         ));
     }
-    let p = paths(dir.as_ref(), stem, true);
-    write_dense(
-        &p.k,
+    let k = format_dense(
         reduced.stiffness(),
         Symmetry::Symmetric,
         "reduced stiffness (Craig-Bampton)",
+        "K",
     )?;
-    write_dense(
-        &p.m,
+    let m = format_dense(
         reduced.mass(),
         Symmetry::Symmetric,
         "reduced mass (Craig-Bampton)",
+        "M",
     )?;
-    if let Some(path) = &p.g {
-        write_dense(
-            path,
-            reduced.gyroscopic(),
-            Symmetry::SkewSymmetric,
-            "reduced gyroscopic per unit spin",
-        )?;
-    }
+    let g = format_dense(
+        reduced.gyroscopic(),
+        Symmetry::SkewSymmetric,
+        "reduced gyroscopic per unit spin",
+        "G",
+    )?;
     let mut nodes = Vec::new();
     let mut rows = vec![None; reduced.n()];
     for (k, i) in reduced.interfaces().iter().enumerate() {
@@ -155,8 +140,12 @@ pub fn export_reduced(
             rows[*c] = Some(DofId { node: k, dof: d });
         }
     }
-    write_map(&p.dofs, &nodes, &rows)?;
-    Ok(p)
+    Ok(ExportedText {
+        k,
+        m,
+        g: Some(g),
+        dofs: format_map(&nodes, &rows)?,
+    })
 }
 
 /// Imports an already reduced model (e.g. Craig-Bampton matrices from another code): K, M,
@@ -165,26 +154,26 @@ pub fn export_reduced(
 /// (interface DOFs grouped by node in order of appearance, then modal). There is no basis,
 /// so `recover` and section forces are not available; gravity load is zero.
 pub fn import_reduced(
-    k: impl AsRef<Path>,
-    m: impl AsRef<Path>,
-    g: Option<&Path>,
-    dof_map: impl AsRef<Path>,
+    k: Source<'_>,
+    m: Source<'_>,
+    g: Option<Source<'_>>,
+    dof_map: Source<'_>,
 ) -> FeResult<ReducedModel> {
-    let map = read_dof_map(dof_map.as_ref())?;
+    let map = parse_dof_map(dof_map.text, dof_map.label)?;
     let n = map.rows.len();
-    let read = |p: &Path| -> FeResult<Mat<f64>> {
-        let d = read_matrix(p)?;
+    let read = |s: Source<'_>| -> FeResult<Mat<f64>> {
+        let d = parse_matrix(s.text, s.label)?;
         if d.nrows != n || d.ncols != n {
             return Err(FeError::BadMatrix {
-                name: p.display().to_string(),
+                name: s.label.display().to_string(),
                 reason: format!("is {}x{}, the DOF map has {n} rows", d.nrows, d.ncols),
             });
         }
         Ok(d.to_dense())
     };
-    let (kd, md) = (read(k.as_ref())?, read(m.as_ref())?);
+    let (kd, md) = (read(k)?, read(m)?);
     let gd = match g {
-        Some(p) => read(p)?,
+        Some(g) => read(g)?,
         None => Mat::zeros(n, n),
     };
     // new order: boundary rows grouped by node (first appearance), then modal rows

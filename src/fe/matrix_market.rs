@@ -1,5 +1,6 @@
-//! Matrix Market import/export of M, K (and G), with a node/DOF map, so a shaft or a
-//! housing can come from another FE code, full or already reduced.
+//! Matrix Market text of M, K (and G), with a node/DOF map, so a shaft or a housing can
+//! come from another FE code, full or already reduced. This module parses and formats
+//! text; reading and writing files is `io::matrix_market`'s.
 //!
 //! ## Matrix Market
 //! Reads `%%MatrixMarket matrix coordinate|array real|integer general|symmetric|skew-symmetric`
@@ -26,9 +27,9 @@ use faer::sparse::Triplet;
 use std::fmt::Write as _;
 use std::path::Path;
 
-pub use super::dof_map::{DofMap, parse_dof_map, read_dof_map, write_dof_map};
+pub use super::dof_map::{DofMap, format_dof_map, parse_dof_map};
 pub use super::exchange::{
-    ExportedFiles, export_reduced, export_system, import_reduced, import_system,
+    ExportedText, Source, export_reduced, export_system, import_reduced, import_system,
 };
 
 /// Symmetry declared in a Matrix Market header.
@@ -93,26 +94,6 @@ pub(crate) fn perr(file: &Path, line: usize, message: impl Into<String>) -> FeEr
         line,
         message: message.into(),
     }
-}
-
-pub(crate) fn read_text(path: &Path) -> FeResult<String> {
-    std::fs::read_to_string(path).map_err(|source| FeError::Io {
-        file: path.to_path_buf(),
-        source,
-    })
-}
-
-pub(crate) fn write_text(path: &Path, text: &str) -> FeResult<()> {
-    std::fs::write(path, text).map_err(|source| FeError::Io {
-        file: path.to_path_buf(),
-        source,
-    })
-}
-
-/// Reads a Matrix Market file (see the module doc for what is supported).
-pub fn read_matrix(path: impl AsRef<Path>) -> FeResult<MatrixData> {
-    let path = path.as_ref();
-    parse_matrix(&read_text(path)?, path)
 }
 
 /// Parses Matrix Market text; `path` only labels errors.
@@ -297,16 +278,10 @@ pub fn parse_matrix(text: &str, path: &Path) -> FeResult<MatrixData> {
     })
 }
 
-/// Writes a sparse matrix in coordinate format. With `Symmetric`/`SkewSymmetric` only
-/// the lower triangle is written; the matrix is checked to have that symmetry (relative
-/// 1e-12) so that nothing is silently dropped.
-pub fn write_sparse(
-    path: impl AsRef<Path>,
-    a: &Sparse,
-    symmetry: Symmetry,
-    comment: &str,
-) -> FeResult<()> {
-    let path = path.as_ref();
+/// A sparse matrix as coordinate-format text. With `Symmetric`/`SkewSymmetric` only the
+/// lower triangle is written; the matrix is checked to have that symmetry (relative 1e-12)
+/// so that nothing is silently dropped.
+pub fn format_sparse(a: &Sparse, symmetry: Symmetry, comment: &str) -> FeResult<String> {
     check_symmetry("matrix", a, symmetry)?;
     let mut body = String::new();
     let mut nnz = 0usize;
@@ -327,17 +302,17 @@ pub fn write_sparse(
     let mut text = header(Format::Coordinate, symmetry, comment);
     let _ = writeln!(text, "{} {} {}", a.nrows(), a.ncols(), nnz);
     text.push_str(&body);
-    write_text(path, &text)
+    Ok(text)
 }
 
-/// Writes a dense matrix in array format (column-major; one triangle for symmetric types).
-pub fn write_dense(
-    path: impl AsRef<Path>,
+/// A dense matrix as array-format text (column-major; one triangle for symmetric types);
+/// `name` labels a symmetry error.
+pub fn format_dense(
     a: &Mat<f64>,
     symmetry: Symmetry,
     comment: &str,
-) -> FeResult<()> {
-    let path = path.as_ref();
+    name: &str,
+) -> FeResult<String> {
     let (m, n) = (a.nrows(), a.ncols());
     let sign = match symmetry {
         Symmetry::General => None,
@@ -352,7 +327,7 @@ pub fn write_dense(
             || (0..n).any(|j| (0..m).any(|i| (a[(i, j)] - s * a[(j, i)]).abs() > 1e-12 * scale));
         if bad {
             return Err(FeError::BadMatrix {
-                name: path.display().to_string(),
+                name: name.into(),
                 reason: format!("does not have the declared {symmetry:?} symmetry"),
             });
         }
@@ -369,7 +344,7 @@ pub fn write_dense(
             let _ = writeln!(text, "{:e}", a[(i, j)]);
         }
     }
-    write_text(path, &text)
+    Ok(text)
 }
 
 fn header(format: Format, symmetry: Symmetry, comment: &str) -> String {

@@ -23,7 +23,7 @@ pub use element::{
 pub use ids::{ElementId, MarkerId, NodeId};
 pub use observer::Observer;
 pub use params::{ParamError, ParamId, ParamInfo, Params, Rule};
-pub use state::{RigidPose, State};
+pub use state::{RigidPose, State, StateError};
 
 use crate::math::sparse::SparsePattern;
 use nalgebra::{Isometry3, Matrix3, Vector3};

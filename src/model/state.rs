@@ -78,9 +78,61 @@ impl State {
         s
     }
 
+    /// Set the angular velocity (rad/s, global axes) of rigid body `body`.
+    pub fn set_angular_velocity(
+        &mut self,
+        model: &Model,
+        body: &str,
+        w: [f64; 3],
+    ) -> Result<(), StateError> {
+        let o = rigid_dof(model, body)?;
+        self.v[o + 3..o + 6].copy_from_slice(&w);
+        Ok(())
+    }
+
+    /// Set the velocity of the centre of mass (m/s, global axes) of rigid body `body`.
+    pub fn set_velocity(
+        &mut self,
+        model: &Model,
+        body: &str,
+        v: [f64; 3],
+    ) -> Result<(), StateError> {
+        let o = rigid_dof(model, body)?;
+        self.v[o..o + 3].copy_from_slice(&v);
+        Ok(())
+    }
+
+    /// The angular velocity (rad/s, global axes) of rigid body `body`.
+    pub fn angular_velocity(&self, model: &Model, body: &str) -> Result<[f64; 3], StateError> {
+        let o = rigid_dof(model, body)?;
+        Ok([self.v[o + 3], self.v[o + 4], self.v[o + 5]])
+    }
+
     /// Velocity DOFs of a node.
     pub fn node_velocity(&self, model: &Model, node: crate::model::NodeId) -> &[f64] {
         let n = &model.nodes()[node.0];
         &self.v[n.dof_offset..n.dof_offset + n.n_dof]
     }
+}
+
+/// A state accessor given a name the model does not have.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum StateError {
+    /// No rigid body of that name.
+    #[error("no rigid body named '{body}'")]
+    UnknownBody {
+        /// The name asked for.
+        body: String,
+    },
+}
+
+/// First DOF of rigid body `body`.
+fn rigid_dof(model: &Model, body: &str) -> Result<usize, StateError> {
+    model
+        .node_id(body)
+        .map(|id| &model.nodes()[id.0])
+        .filter(|n| n.is_rigid())
+        .map(|n| n.dof_offset)
+        .ok_or_else(|| StateError::UnknownBody { body: body.into() })
 }

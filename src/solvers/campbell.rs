@@ -35,8 +35,8 @@
 //!
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let mut base = State::initial(&model);
-//! base.v[3] = 200.0;
-//! base.v[9] = -50.0;
+//! base.set_angular_velocity(&model, "pinion", [200.0, 0.0, 0.0]).unwrap();
+//! base.set_angular_velocity(&model, "gear", [-50.0, 0.0, 0.0]).unwrap();
 //! SteadyOptions::default().solve(&model, &model.params(), &mut base).unwrap();
 //! let mut opts = CampbellOptions::new("pinion", CampbellOptions::rpm_range(0.0, 8000.0, 9));
 //! opts.orders = vec![ExcitationOrder::once_per_revolution("pinion")];

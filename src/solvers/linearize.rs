@@ -47,8 +47,8 @@
 //! let model = GearPair::benchmark().builder().compile().unwrap();
 //! let mut guess = State::initial(&model);
 //! // the speed pattern (ratio 4) the steady solver scales
-//! guess.v[3] = 200.0;
-//! guess.v[9] = -50.0;
+//! guess.set_angular_velocity(&model, "pinion", [200.0, 0.0, 0.0]).unwrap();
+//! guess.set_angular_velocity(&model, "gear", [-50.0, 0.0, 0.0]).unwrap();
 //! let (lin, report) =
 //!     LinearizeOptions::default().at_steady_state(&model, &model.params(), &guess, &SteadyOptions::default())
 //!         .unwrap();

@@ -18,7 +18,7 @@ use crate::elements::constraint::speed::{SpeedConstraint, SpeedProfile};
 use crate::elements::loads::{ConstantLoad, LoadFrame, SpeedTorque, TorqueLaw};
 use crate::elements::torsional_spring::TorsionalSpring;
 use crate::model::{Marker, ModelBuilder, RigidBody};
-use crate::spec::mass_properties::{GeometryError, MassProperties, read_mesh};
+use crate::spec::mass_properties::{GeometryError, MassProperties};
 use nalgebra::{Isometry3, Matrix3, Matrix6, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 
@@ -206,14 +206,19 @@ impl ModelSpec {
             } => MassProperties::cylinder(rho, *radius, *inner_radius, *length),
             GeometrySpec::Sphere { radius } => MassProperties::sphere(rho, *radius),
             GeometrySpec::Mesh { filename, scale } => {
-                let path = self.asset_root.resolve(filename);
-                if !path.is_file() {
-                    return Err(GeometryError::Read {
+                let (mut v, t) = self.assets.mesh(filename).map_err(|e| match e {
+                    AssetError::NotFound { file, looked_for } => GeometryError::Read {
+                        path: file,
+                        reason: format!("file not found (looked for {looked_for})"),
+                    },
+                    AssetError::Unreadable { file, reason } => {
+                        GeometryError::Read { path: file, reason }
+                    }
+                    other => GeometryError::Read {
                         path: filename.clone(),
-                        reason: format!("file not found (looked for {})", path.display()),
-                    });
-                }
-                let (mut v, t) = read_mesh(&path)?;
+                        reason: other.to_string(),
+                    },
+                })?;
                 for p in &mut v {
                     for k in 0..3 {
                         p[k] *= scale[k];

@@ -309,7 +309,11 @@ fn fe_system(
             nodes,
         } => {
             let read = |file: &str| {
-                fe::matrix_market::read_matrix(spec.asset_root.resolve(file))
+                let text = spec
+                    .assets
+                    .text(file)
+                    .map_err(|e| invalid("flexible_body", &f.name, e.to_string()))?;
+                fe::matrix_market::parse_matrix(&text, std::path::Path::new(file))
                     .and_then(|m| m.to_sparse())
                     .map_err(bad)
             };
@@ -380,19 +384,44 @@ fn fe_system(
     }
 }
 
-/// A flexible body: its FE model reduced (Craig-Bampton) on the interface and support
-/// stations, a linear node with the reduced coordinates, the superelement, its interface
-/// joints and its bearing supports. The line spins with the body of its first interface.
-pub(super) fn flexible_body(
-    b: &mut ModelBuilder,
+/// Reduced flexible bodies, by the inputs that determine them (the line's spec, gravity,
+/// and the assets it reads): a spec compiled again (its rest model for chocked preloads,
+/// a study's next design, a sweep point) reuses the reduction of an unchanged line instead
+/// of redoing the FE assembly and the Craig-Bampton reduction. Bounded: the oldest entry
+/// goes first.
+static REDUCED: std::sync::Mutex<Vec<(String, std::sync::Arc<ReducedModel>)>> =
+    std::sync::Mutex::new(Vec::new());
+const REDUCED_CAPACITY: usize = 8;
+
+/// The Craig-Bampton reduction of flexible body `f` on its stations `st` (named `names`),
+/// from the cache when the same line was reduced before.
+fn reduced_line(
     spec: &ModelSpec,
     f: &FlexibleBodySpec,
-    at_rest: bool,
-) -> R {
-    let dir = line_direction(f)?;
-    let st = stations(f);
-    let sys = fe_system(spec, f, &st)?;
-    let names: Vec<String> = (0..st.len()).map(|i| format!("s{i}")).collect();
+    st: &[f64],
+    names: &[String],
+) -> Result<std::sync::Arc<ReducedModel>, SpecError> {
+    // the bit patterns of every input number are in the Debug form (shortest round trip)
+    let mut key = format!("{f:?}|{:?}|{}", spec.gravity, spec.assets.key());
+    if let FlexModelSpec::Imported {
+        mass_file,
+        stiffness_file,
+        ..
+    } = &f.model
+    {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        for file in [mass_file, stiffness_file] {
+            spec.assets.text(file).ok().hash(&mut h);
+        }
+        key += &format!("|{:x}", h.finish());
+    }
+    if let Ok(cache) = REDUCED.lock()
+        && let Some((_, r)) = cache.iter().find(|(k, _)| *k == key)
+    {
+        return Ok(r.clone());
+    }
+    let sys = fe_system(spec, f, st)?;
     let nodes: Vec<fe::NodeRef> = names
         .iter()
         .map(|n| fe::NodeRef::from(n.as_str()))
@@ -412,8 +441,32 @@ pub(super) fn flexible_body(
         },
         ..Default::default()
     };
-    let red: ReducedModel = fe::reduce(&sys, &nodes, &opts)
-        .map_err(|e| invalid("flexible_body", &f.name, e.to_string()))?;
+    let red = std::sync::Arc::new(
+        fe::reduce(&sys, &nodes, &opts)
+            .map_err(|e| invalid("flexible_body", &f.name, e.to_string()))?,
+    );
+    if let Ok(mut cache) = REDUCED.lock() {
+        if cache.len() >= REDUCED_CAPACITY {
+            cache.remove(0);
+        }
+        cache.push((key, red.clone()));
+    }
+    Ok(red)
+}
+
+/// A flexible body: its FE model reduced (Craig-Bampton) on the interface and support
+/// stations, a linear node with the reduced coordinates, the superelement, its interface
+/// joints and its bearing supports. The line spins with the body of its first interface.
+pub(super) fn flexible_body(
+    b: &mut ModelBuilder,
+    spec: &ModelSpec,
+    f: &FlexibleBodySpec,
+    at_rest: bool,
+) -> R {
+    let dir = line_direction(f)?;
+    let st = stations(f);
+    let names: Vec<String> = (0..st.len()).map(|i| format!("s{i}")).collect();
+    let red = reduced_line(spec, f, &st, &names)?;
     let coords = |x: f64| -> Vec<usize> {
         red.interface_coordinates(names[station_index(&st, x)].as_str())
             .map(|c| c.to_vec())

@@ -21,7 +21,6 @@ use nalgebra::{Isometry3, Matrix3, Vector3};
 use parry3d_f64::math::Vector as PVec;
 use parry3d_f64::shape::{Ball, Cuboid, Cylinder, Shape};
 use std::collections::HashMap;
-use std::path::Path;
 
 /// Vertices (m) and triangles (vertex indices) of a mesh.
 pub type TriangleMesh = (Vec<[f64; 3]>, Vec<[usize; 3]>);
@@ -244,7 +243,7 @@ pub fn check_closed_mesh(vertices: &[[f64; 3]], triangles: &[[usize; 3]]) -> Res
 
 /// Merge vertices with bit-identical coordinates (OBJ files may repeat a position with
 /// different normals or texture coordinates), so that shared edges are recognised.
-fn weld(v: Vec<[f64; 3]>, t: Vec<[usize; 3]>) -> TriangleMesh {
+pub fn weld(v: Vec<[f64; 3]>, t: Vec<[usize; 3]>) -> TriangleMesh {
     let mut index: HashMap<[u64; 3], usize> = HashMap::new();
     let mut out = Vec::new();
     let map: Vec<usize> = v
@@ -261,62 +260,4 @@ fn weld(v: Vec<[f64; 3]>, t: Vec<[usize; 3]>) -> TriangleMesh {
         .map(|f| f.map(|i| map.get(i).copied().unwrap_or(usize::MAX)))
         .collect();
     (out, t)
-}
-
-/// Read a triangle mesh from an STL (binary or ASCII) or OBJ file, by extension. Vertices
-/// are merged (STL) or indexed (OBJ) so that closedness can be checked.
-pub fn read_mesh(path: &Path) -> Result<TriangleMesh, GeometryError> {
-    let name = path.display().to_string();
-    let err = |reason: String| GeometryError::Read {
-        path: name.clone(),
-        reason,
-    };
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(|e| e.to_ascii_lowercase())
-        .unwrap_or_default();
-    match ext.as_str() {
-        "stl" => {
-            let mut f = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
-            let m = stl_io::read_stl(&mut f).map_err(|e| err(e.to_string()))?;
-            let v = m
-                .vertices
-                .iter()
-                .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64])
-                .collect();
-            let t = m.faces.iter().map(|f| f.vertices).collect();
-            Ok((v, t))
-        }
-        "obj" => {
-            let opts = tobj::LoadOptions {
-                triangulate: true,
-                single_index: true,
-                ..Default::default()
-            };
-            let (models, _) = tobj::load_obj(path, &opts).map_err(|e| err(e.to_string()))?;
-            let mut v = Vec::new();
-            let mut t = Vec::new();
-            for m in models {
-                let base = v.len();
-                v.extend(
-                    m.mesh
-                        .positions
-                        .chunks_exact(3)
-                        .map(|p| [p[0] as f64, p[1] as f64, p[2] as f64]),
-                );
-                t.extend(m.mesh.indices.chunks_exact(3).map(|c| {
-                    [
-                        base + c[0] as usize,
-                        base + c[1] as usize,
-                        base + c[2] as usize,
-                    ]
-                }));
-            }
-            Ok(weld(v, t))
-        }
-        _ => Err(err(format!(
-            "unknown mesh format '.{ext}' (use .stl or .obj)"
-        ))),
-    }
 }

@@ -27,6 +27,7 @@
 //! ```
 
 mod analysis;
+pub mod assets;
 mod body;
 pub mod build;
 mod build_elements;
@@ -44,6 +45,7 @@ mod validate_pending;
 mod warnings;
 
 pub use analysis::*;
+pub use assets::{AssetError, AssetSource, Assets};
 pub use body::*;
 pub use connector::*;
 pub use coupling::*;
@@ -53,7 +55,6 @@ pub use gear_mesh::*;
 pub use pose::Pose;
 
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
 
 /// The fixed frame's name, usable wherever a body is referenced.
 pub const GROUND: &str = "ground";
@@ -121,32 +122,9 @@ pub struct ModelSpec {
     /// Outputs (sensors) wanted.
     #[serde(default)]
     pub outputs: Vec<OutputSpec>,
-    /// Directory that relative asset paths (meshes, matrices) resolve against.
+    /// Where the assets it refers to (meshes, matrices) come from.
     #[serde(skip)]
-    pub asset_root: AssetRoot,
-}
-
-/// Where relative asset paths resolve. Provenance, not part of the model: two specs that
-/// differ only in their asset root compare equal.
-#[derive(Clone, Debug, Default)]
-pub struct AssetRoot(pub Option<PathBuf>);
-
-impl PartialEq for AssetRoot {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-impl AssetRoot {
-    /// Resolve `filename` (absolute, or relative to the root, or to the working directory
-    /// when there is no root).
-    pub fn resolve(&self, filename: &str) -> PathBuf {
-        let p = PathBuf::from(filename);
-        match &self.0 {
-            Some(root) if p.is_relative() => root.join(p),
-            _ => p,
-        }
-    }
+    pub assets: Assets,
 }
 
 impl ModelSpec {

@@ -227,17 +227,14 @@ impl ModelSpec {
                 nodes,
             } => {
                 for file in [mass_file, stiffness_file] {
-                    let p = self.asset_root.resolve(file);
-                    if !p.is_file() {
-                        return Err(invalid(
-                            k,
-                            &f.name,
-                            format!(
-                                "matrix file '{}' not found (looked for {})",
-                                file,
-                                p.display()
-                            ),
-                        ));
+                    if let Err(e) = self.assets.locate(file) {
+                        let why = match e {
+                            AssetError::NotFound { file, looked_for } => {
+                                format!("matrix file '{file}' not found (looked for {looked_for})")
+                            }
+                            other => format!("matrix file: {other}"),
+                        };
+                        return Err(invalid(k, &f.name, why));
                     }
                 }
                 if nodes.is_empty() {

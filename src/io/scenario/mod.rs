@@ -34,9 +34,10 @@ mod xml;
 pub use builtin::BUILTIN;
 
 use crate::error::CompileError;
+use crate::io::assets::FileAssets;
 use crate::model::{Model, ModelBuilder};
 use crate::spec::build::owner;
-use crate::spec::{AssetRoot, ModelSpec, SpecError};
+use crate::spec::{Assets, ModelSpec, SpecError};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -193,7 +194,7 @@ impl Scenario {
         file: &str,
         asset_root: Option<PathBuf>,
     ) -> Result<Self, ScenarioError> {
-        let mut sc = read::read(xml, file, AssetRoot(asset_root))?;
+        let mut sc = read::read(xml, file, Assets::new(FileAssets::new(asset_root)))?;
         sc.spec.validate().map_err(|e| sc.spec_error(&e))?;
         let extra: Vec<ScenarioWarning> = sc
             .spec

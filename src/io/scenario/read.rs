@@ -4,7 +4,7 @@
 use super::units::Dim;
 use super::xml::{Cx, El};
 use super::{Loc, Scenario, ScenarioError, ScenarioWarning, SourceMap};
-use crate::spec::{AssetRoot, GROUND, ModelSpec, Pose};
+use crate::spec::{Assets, GROUND, ModelSpec, Pose};
 use std::collections::HashMap;
 
 /// Top-level elements: URDF's, then the extensions.
@@ -103,7 +103,7 @@ pub(super) fn origin(
 }
 
 /// Read and validate a whole scenario document.
-pub(super) fn read(xml: &str, file: &str, root: AssetRoot) -> Result<Scenario, ScenarioError> {
+pub(super) fn read(xml: &str, file: &str, assets: Assets) -> Result<Scenario, ScenarioError> {
     check_depth(xml, file)?;
     let doc = roxmltree::Document::parse(xml).map_err(|e| {
         // the parser has no position for a file that stops early: the end of the text
@@ -139,7 +139,7 @@ pub(super) fn read(xml: &str, file: &str, root: AssetRoot) -> Result<Scenario, S
         warnings: Vec::new(),
         names: HashMap::new(),
     };
-    r.spec.asset_root = root;
+    r.spec.assets = assets;
     r.locate("analysis", &robot);
     super::standard::read_standard(&mut r, xml, &kids)?;
     super::extensions::read_extensions(&mut r, &kids)?;
