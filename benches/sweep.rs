@@ -3,9 +3,9 @@
 //! a time-domain run in every point (rayon, 2 cores on the reference machine).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use driveline::analyses::sweep;
-use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
+use driveline::reference::uuv_sweep;
+use driveline::reference::uuv_sweep::SweepSpec;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -13,15 +13,15 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweep");
     g.sample_size(10);
     g.bench_function("seed001_8x9_closed_form_serial", |b| {
-        b.iter(|| black_box(sweep::run(&spec, false).expect("sweep")))
+        b.iter(|| black_box(uuv_sweep::run(&spec, false).expect("sweep")))
     });
     g.bench_function("seed001_8x9_closed_form_parallel", |b| {
-        b.iter(|| black_box(sweep::run(&spec, true).expect("sweep")))
+        b.iter(|| black_box(uuv_sweep::run(&spec, true).expect("sweep")))
     });
     let mut td = spec.clone();
     td.time_domain = Some(TimeDomainOptions::default());
     g.bench_function("seed001_8x9_time_domain_parallel", |b| {
-        b.iter(|| black_box(sweep::run(&td, true).expect("sweep")))
+        b.iter(|| black_box(uuv_sweep::run(&td, true).expect("sweep")))
     });
     g.finish();
 }

@@ -2,11 +2,11 @@
 //! stiffness x speed sweep give bitwise identical results (compared with `f64::to_bits`)
 //! run to run and in rayon pools of 1 and 2 threads.
 
-use driveline::analyses::sweep;
-use driveline::analyses::sweep::SweepSpec;
 use driveline::analyses::torsional::TimeDomainOptions;
 use driveline::model::{Model, State};
 use driveline::reference::ReferenceGearbox;
+use driveline::reference::uuv_sweep;
+use driveline::reference::uuv_sweep::SweepSpec;
 use driveline::solvers::steady::{SteadyOptions, solve_steady};
 use driveline::solvers::transient::{GeneralizedAlpha, TransientOptions};
 
@@ -58,7 +58,7 @@ fn small_sweep() -> SweepSpec {
 }
 
 fn sweep_bits(spec: &SweepSpec, parallel: bool) -> Vec<u8> {
-    let r = sweep::run(spec, parallel).unwrap();
+    let r = uuv_sweep::run(spec, parallel).unwrap();
     // serde_json with float_roundtrip writes every f64 exactly: equal text = equal bits
     serde_json::to_vec(&r).unwrap()
 }

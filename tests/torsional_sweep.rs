@@ -2,9 +2,10 @@
 //! rejects inconsistent shards; the resonance speed rises with the coupling stiffness
 //! (seed 001, conclusion 4).
 
-use driveline::analyses::sweep;
-use driveline::analyses::sweep::{Shard, SweepSpec};
+use driveline::analyses::study::Shard;
 use driveline::analyses::torsional::TimeDomainOptions;
+use driveline::reference::uuv_sweep;
+use driveline::reference::uuv_sweep::SweepSpec;
 
 fn small_time_domain_spec() -> SweepSpec {
     let mut s = SweepSpec::seed001();
@@ -24,27 +25,27 @@ fn small_time_domain_spec() -> SweepSpec {
 fn serial_parallel_and_sharded_are_bitwise_identical() {
     let spec = SweepSpec::seed001();
     assert_eq!(spec.len(), 8 * 9 * 2);
-    let par = sweep::run(&spec, true).unwrap();
-    let ser = sweep::run(&spec, false).unwrap();
+    let par = uuv_sweep::run(&spec, true).unwrap();
+    let ser = uuv_sweep::run(&spec, false).unwrap();
     // PartialEq on f64: bitwise equality of every value (no NaN can occur)
     assert_eq!(par, ser);
     for n in [1, 4, 7] {
         let shards: Vec<_> = (0..n)
             .rev() // any order
-            .map(|i| sweep::run_shard(&spec, Shard::new(i, n).unwrap()).unwrap())
+            .map(|i| uuv_sweep::run_shard(&spec, Shard::new(i, n).unwrap()).unwrap())
             .collect();
-        assert_eq!(sweep::merge(shards).unwrap(), par, "{n} shards");
+        assert_eq!(uuv_sweep::merge(shards).unwrap(), par, "{n} shards");
     }
     // the same with time-domain metrics in every point
     let td = small_time_domain_spec();
-    let a = sweep::run(&td, true).unwrap();
-    let b = sweep::run(&td, false).unwrap();
+    let a = uuv_sweep::run(&td, true).unwrap();
+    let b = uuv_sweep::run(&td, false).unwrap();
     assert_eq!(a, b);
     assert!(a.points.iter().all(|p| p.time_domain.is_some()));
     let shards: Vec<_> = (0..2)
-        .map(|i| sweep::run_shard(&td, Shard::new(i, 2).unwrap()).unwrap())
+        .map(|i| uuv_sweep::run_shard(&td, Shard::new(i, 2).unwrap()).unwrap())
         .collect();
-    assert_eq!(sweep::merge(shards).unwrap(), a);
+    assert_eq!(uuv_sweep::merge(shards).unwrap(), a);
 }
 
 #[test]
@@ -53,42 +54,42 @@ fn merge_and_shard_errors_are_typed() {
     spec.stiffness_nm_per_deg = vec![400.0];
     spec.speeds_rpm = vec![12_000.0, 18_000.0, 24_000.0];
     spec.max_element_length = 5e-3;
-    let s0 = sweep::run_shard(&spec, Shard::new(0, 2).unwrap()).unwrap();
-    let s1 = sweep::run_shard(&spec, Shard::new(1, 2).unwrap()).unwrap();
-    assert!(sweep::merge(vec![s0.clone()]).is_err(), "missing shard");
+    let s0 = uuv_sweep::run_shard(&spec, Shard::new(0, 2).unwrap()).unwrap();
+    let s1 = uuv_sweep::run_shard(&spec, Shard::new(1, 2).unwrap()).unwrap();
+    assert!(uuv_sweep::merge(vec![s0.clone()]).is_err(), "missing shard");
     assert!(
-        sweep::merge(vec![s0.clone(), s0.clone()]).is_err(),
+        uuv_sweep::merge(vec![s0.clone(), s0.clone()]).is_err(),
         "duplicate shard"
     );
     let mut other = s1.clone();
     other.spec.speeds_rpm[0] = 13_000.0;
     assert!(
-        sweep::merge(vec![s0.clone(), other]).is_err(),
+        uuv_sweep::merge(vec![s0.clone(), other]).is_err(),
         "different spec"
     );
     let mut wrong = s1.clone();
     wrong.points[0].0 = 0;
     assert!(
-        sweep::merge(vec![s0.clone(), wrong]).is_err(),
+        uuv_sweep::merge(vec![s0.clone(), wrong]).is_err(),
         "foreign point"
     );
-    assert!(sweep::merge(vec![]).is_err());
-    assert!(sweep::merge(vec![s0, s1]).is_ok());
+    assert!(uuv_sweep::merge(vec![]).is_err());
+    assert!(uuv_sweep::merge(vec![s0, s1]).is_ok());
     assert_eq!(Shard::parse("2/5").unwrap(), Shard::new(2, 5).unwrap());
     for bad in ["5/5", "1/0", "a/2", "3", "-1/2"] {
         assert!(Shard::parse(bad).is_err(), "{bad}");
     }
     let mut bad = spec.clone();
     bad.orders = vec![0];
-    assert!(sweep::run(&bad, true).is_err());
+    assert!(uuv_sweep::run(&bad, true).is_err());
     bad = spec.clone();
     bad.stiffness_nm_per_deg = vec![f64::NAN];
-    assert!(sweep::run(&bad, false).is_err());
+    assert!(uuv_sweep::run(&bad, false).is_err());
 }
 
 #[test]
 fn resonance_speed_rises_with_coupling_stiffness() {
-    let r = sweep::run(&SweepSpec::seed001(), true).unwrap();
+    let r = uuv_sweep::run(&SweepSpec::seed001(), true).unwrap();
     let map = r.heat_map(1).unwrap();
     let mut prev = 0.0;
     for (row, k) in map.iter().zip(&r.spec.stiffness_nm_per_deg) {

@@ -6,8 +6,8 @@
 use driveline::analyses::tmm::{C64, ResponseOptions};
 use driveline::analyses::torsional::{Metrics, ModalModel, TimeDomainOptions, TridiagonalPencil};
 use driveline::analyses::{tmm, torsional};
-use driveline::reference::uuv;
 use driveline::reference::uuv::TorsionalFe;
+use driveline::reference::{uuv, uuv_study};
 use std::f64::consts::PI;
 
 const H: f64 = 1.25e-3;
@@ -34,7 +34,7 @@ fn masses_and_inertias_of_every_part() {
 
 #[test]
 fn table2_natural_frequencies_exact_and_mesh_converged() {
-    let rows = torsional::natural_frequencies(&uuv::STIFFNESS_NM_PER_DEG, H).unwrap();
+    let rows = uuv_study::natural_frequencies(&uuv::STIFFNESS_NM_PER_DEG, H).unwrap();
     let mut prev = 0.0;
     for r in &rows {
         eprintln!(
@@ -216,16 +216,16 @@ fn impact_test_reproduces_the_modal_frequency() {
 
 #[test]
 fn the_whole_study_report_serialises() {
-    let opts = torsional::UuvStudyOptions {
+    let opts = uuv_study::UuvStudyOptions {
         max_element_length: 5e-3,
         time_domain: None,
         impact: None,
         ..Default::default()
     };
-    let r = torsional::uuv_study(&opts).unwrap();
+    let r = uuv_study::uuv_study(&opts).unwrap();
     assert_eq!(r.frequencies.len(), 9);
     assert_eq!(r.forced.len(), 2 * 2 * 9);
     let json = serde_json::to_string(&r).unwrap();
-    let back: torsional::UuvStudyReport = serde_json::from_str(&json).unwrap();
+    let back: uuv_study::UuvStudyReport = serde_json::from_str(&json).unwrap();
     assert_eq!(back.forced.len(), r.forced.len());
 }

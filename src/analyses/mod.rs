@@ -2,12 +2,13 @@
 //! synthesis, transfer matrices.
 
 pub mod alignment;
+pub mod chain_sweep;
 pub mod chock;
 pub mod report;
 pub mod signals;
+pub mod study;
 pub mod suspension;
 pub mod suspension_full;
-pub mod sweep;
 pub mod synthesis;
 pub mod tmm;
 pub mod torsional;

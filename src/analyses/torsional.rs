@@ -1,29 +1,35 @@
-//! Torsional studies of seed 001 on the reference UUV shaft ([`crate::reference::uuv`]):
-//! natural frequencies against coupling stiffness (Table 2), forced response to a torque
-//! ripple with modal damping in closed form (frequency domain) and by time integration
-//! with the seed's metrics RMS, PPV and FFA (Figs. 8, 10, 11), and the impact test (impulse
-//! and FFT peak picking, Fig. 6).
+//! The modal model of a torsional chain with an in-line coupling, and what is computed on
+//! it: the receptance from an end torque to the twist across the coupling, the forced
+//! response to a harmonic torque in closed form (modal damping, frequency domain) and by
+//! time integration with the metrics RMS, PPV and FFA, and the impact test (impulse and
+//! FFT peak picking). The reference UUV shaft's model and studies are in
+//! [`crate::reference::uuv_study`].
 //!
-//! The finite-element model is a chain, so its K and M are tridiagonal: the eigenpairs come
-//! from Sturm-count bisection and inverse iteration on the pencil (deterministic,
-//! single-threaded, every mode), which keeps the parallel sweeps bitwise reproducible.
+//! A finite-element chain has tridiagonal K and M: the eigenpairs come from Sturm-count
+//! bisection and inverse iteration on the pencil (deterministic, single-threaded, every
+//! mode), which keeps the parallel sweeps bitwise reproducible.
 //!
 //! ```
-//! use driveline::analyses::{torsional, uuv};
-//! let k = uuv::stiffness_from_nm_per_deg(300.0);
-//! let modal = torsional::ModalModel::uuv(k, 2.5e-3).unwrap();
-//! let f1 = modal.frequencies_hz()[0];
-//! assert!((f1 / 335.0 - 1.0).abs() < 0.01); // seed 001 Table 2
-//! // quasi-static twist across the coupling under 1 N m: 1/k
+//! use driveline::analyses::torsional::{ChainDofs, ModalModel, TridiagonalPencil};
+//! // a disk on a shaft of 1e4 N m/rad to ground, a coupling of 500 N m/rad, a second disk
+//! let (ks, kc) = (1.0e4, 500.0);
+//! let pencil = TridiagonalPencil {
+//!     k_diag: vec![ks + kc, kc],
+//!     k_off: vec![-kc],
+//!     m_diag: vec![2e-3, 1e-3],
+//!     m_off: vec![0.0],
+//! };
+//! let dofs = ChainDofs { drive_hub: 0, stern_hub: 1, end: 1 };
+//! let modal = ModalModel::from_pencil(&pencil, dofs, kc, 0.0, 0.02).unwrap(); // lumped: no mesh
+//! assert_eq!(modal.omega.len(), 2);
+//! // quasi-static twist across the coupling under 1 N m at the end: 1/k
 //! let h = modal.coupling_receptance(0.0);
-//! assert!((h.re * k - 1.0).abs() < 1e-9);
+//! assert!((h.re * kc - 1.0).abs() < 1e-9);
 //! ```
 
+use crate::analyses::signals;
 use crate::analyses::signals::{ImpulseOptions, SignalError};
-use crate::analyses::tmm::{C64, FreeVibrationOptions, TmmError};
-use crate::analyses::{signals, tmm};
-use crate::reference::uuv;
-use crate::reference::uuv::TorsionalFe;
+use crate::analyses::tmm::{C64, TmmError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -284,13 +290,30 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// The modal model of the clamped UUV shaft: every mode of the FE with the mode values at
-/// the two hubs and the stern end, and the modal damping ratio.
+/// Amplitude of the harmonic end torque of [`forced_closed_form`] and
+/// [`forced_time_domain`] (N m): a unit torque, so the amplitudes are per N m.
+pub const END_TORQUE: f64 = 1.0;
+
+/// Where a modal model reports: the free-DOF indices on either side of the coupling and the
+/// DOF where the excitation torque acts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ChainDofs {
+    /// the coupling's driving side
+    pub drive_hub: usize,
+    /// the coupling's driven side
+    pub stern_hub: usize,
+    /// where the excitation torque acts
+    pub end: usize,
+}
+
+/// The modal model of a torsional chain with an in-line coupling: every mode of the FE with
+/// the mode values at the two sides of the coupling and at the loaded end, and the modal
+/// damping ratio.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModalModel {
     /// coupling stiffness (N m/rad)
     pub coupling_stiffness: f64,
-    /// element length bound of the FE (m)
+    /// element length bound of the FE (m); 0 for a lumped model
     pub max_element_length: f64,
     /// natural circular frequencies (rad/s), ascending
     pub omega: Vec<f64>,
@@ -305,26 +328,39 @@ pub struct ModalModel {
 }
 
 impl ModalModel {
-    /// Modes of the reference model for coupling stiffness `k` (N m/rad), elements of at
-    /// most `max_element_length`, 2 % modal damping.
-    pub fn uuv(coupling_stiffness: f64, max_element_length: f64) -> Result<Self, TorsionalError> {
-        let fe = TorsionalFe::new(coupling_stiffness, max_element_length)
-            .map_err(TorsionalError::InvalidInput)?;
-        let p = TridiagonalPencil {
-            k_diag: fe.k_diag.clone(),
-            k_off: fe.k_off.clone(),
-            m_diag: fe.m_diag.clone(),
-            m_off: fe.m_off.clone(),
-        };
-        let (lam, vecs) = p.eigenpairs()?;
+    /// Every mode of `pencil`, reported at `dofs`, with modal damping ratio `zeta`;
+    /// `coupling_stiffness` (N m/rad) and `max_element_length` (m) describe the model the
+    /// pencil came from (kept for the reports).
+    pub fn from_pencil(
+        pencil: &TridiagonalPencil,
+        dofs: ChainDofs,
+        coupling_stiffness: f64,
+        max_element_length: f64,
+        zeta: f64,
+    ) -> Result<Self, TorsionalError> {
+        let n = pencil.k_diag.len();
+        if let Some(d) = [dofs.drive_hub, dofs.stern_hub, dofs.end]
+            .into_iter()
+            .find(|&d| d >= n)
+        {
+            return Err(TorsionalError::InvalidInput(format!(
+                "DOF {d} is not in a chain of {n} DOFs"
+            )));
+        }
+        if !(zeta.is_finite() && zeta >= 0.0) {
+            return Err(TorsionalError::InvalidInput(format!(
+                "modal damping ratio {zeta} must be finite and >= 0"
+            )));
+        }
+        let (lam, vecs) = pencil.eigenpairs()?;
         Ok(Self {
             coupling_stiffness,
             max_element_length,
             omega: lam.iter().map(|l| l.max(0.0).sqrt()).collect(),
-            drive_hub: vecs.iter().map(|v| v[fe.drive_hub]).collect(),
-            stern_hub: vecs.iter().map(|v| v[fe.stern_hub]).collect(),
-            end: vecs.iter().map(|v| v[fe.end]).collect(),
-            zeta: uuv::MODAL_DAMPING,
+            drive_hub: vecs.iter().map(|v| v[dofs.drive_hub]).collect(),
+            stern_hub: vecs.iter().map(|v| v[dofs.stern_hub]).collect(),
+            end: vecs.iter().map(|v| v[dofs.end]).collect(),
+            zeta,
         })
     }
 
@@ -428,7 +464,7 @@ impl ModalModel {
     }
 }
 
-/// Metrics of a steady-state twist signal (seed 001, Figs. 8, 10, 11), degrees.
+/// Metrics of a steady-state twist signal (the UUV shaft paper's Figs. 8, 10, 11), degrees.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// root mean square (deg)
@@ -478,7 +514,7 @@ impl Default for TimeDomainOptions {
 /// The forced response at one speed and order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ForcedPoint {
-    /// coupling stiffness (N m/deg, the seed's unit)
+    /// coupling stiffness (N m/deg, the UUV shaft paper's unit)
     pub stiffness_nm_per_deg: f64,
     /// shaft speed (rpm)
     pub speed_rpm: f64,
@@ -504,7 +540,7 @@ pub fn excitation_hz(rpm: f64, order: u32) -> f64 {
 /// The closed-form forced response (1 N m ripple at the stern end) at one speed and order.
 pub fn forced_closed_form(model: &ModalModel, rpm: f64, order: u32) -> ForcedPoint {
     let f = excitation_hz(rpm, order);
-    let h = model.coupling_receptance(f) * uuv::RIPPLE_TORQUE;
+    let h = model.coupling_receptance(f) * END_TORQUE;
     let a = h.norm().to_degrees();
     ForcedPoint {
         stiffness_nm_per_deg: model.coupling_stiffness * PI / 180.0,
@@ -539,6 +575,13 @@ pub fn forced_time_domain(
             "settle fraction in (0, 1), cutoff factor >= 2".into(),
         ));
     }
+    // the settle time is ln(1/settle_fraction) / (zeta w_1): undamped, it never ends
+    if !(model.zeta.is_finite() && model.zeta > 0.0) {
+        return Err(TorsionalError::InvalidInput(format!(
+            "modal damping ratio {} must be finite and > 0 in the time domain",
+            model.zeta
+        )));
+    }
     let f = excitation_hz(rpm, order);
     if !(f.is_finite() && f > 0.0) {
         return Err(TorsionalError::InvalidInput(format!(
@@ -555,7 +598,7 @@ pub fn forced_time_domain(
     // window of exactly window_periods periods: N samples, N dt = P / f
     let n_win = opts.window_periods * opts.steps_per_period;
     let steps = start + n_win - 1;
-    let torque = move |t: f64| uuv::RIPPLE_TORQUE * (w * t).cos();
+    let torque = move |t: f64| END_TORQUE * (w * t).cos();
     let x = model.integrate(
         &torque,
         0.0,
@@ -584,7 +627,7 @@ pub struct ImpactTest {
     pub record: (f64, f64),
 }
 
-/// The impact test of seed 001 (Fig. 6): a torque impulse of 1 N m s at the stern end,
+/// The impact test (the UUV shaft paper's Fig. 6): a torque impulse of 1 N m s at the stern end,
 /// the free decay of the twist across the coupling integrated in time (Newmark, step `dt`)
 /// over `duration`, its spectrum and peaks ([`signals::impulse_natural_frequencies`]).
 pub fn impact_test(
@@ -611,127 +654,5 @@ pub fn impact_test(
         peaks_hz: peaks.iter().map(|p| p.frequency).collect(),
         modal_hz: model.frequencies_hz().into_iter().take(3).collect(),
         record: (duration, dt),
-    })
-}
-
-/// One row of the natural-frequency study.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct FrequencyRow {
-    /// coupling stiffness (N m/deg)
-    pub stiffness_nm_per_deg: f64,
-    /// first three natural frequencies by the exact transfer-matrix solution (Hz)
-    pub exact_hz: [f64; 3],
-    /// the same by the FE of the requested mesh (Hz)
-    pub fe_hz: [f64; 3],
-    /// seed 001 Table 2 value (Hz), where given
-    pub table2_hz: Option<f64>,
-    /// relative error of the first exact frequency against Table 2 (model/paper - 1)
-    pub table2_error: Option<f64>,
-}
-
-/// Natural frequencies against coupling stiffness (seed 001 Table 2 trend): the first three
-/// of the clamped model for each `k` (N m/deg), exact (TMM) and FE (elements of at most
-/// `max_element_length`).
-pub fn natural_frequencies(
-    stiffness_nm_per_deg: &[f64],
-    max_element_length: f64,
-) -> Result<Vec<FrequencyRow>, TorsionalError> {
-    let mut rows = Vec::new();
-    for &kd in stiffness_nm_per_deg {
-        let k = uuv::stiffness_from_nm_per_deg(kd);
-        if !(k.is_finite() && k > 0.0) {
-            return Err(TorsionalError::InvalidInput(format!(
-                "stiffness {kd} N m/deg"
-            )));
-        }
-        let chain = uuv::torsional_chain(k, None);
-        let fv = tmm::free_vibration(&chain, &FreeVibrationOptions::up_to(6000.0))?;
-        let ex = fv.frequencies_hz();
-        if ex.len() < 3 {
-            return Err(TorsionalError::Eigen(format!(
-                "fewer than three modes below 6 kHz at k = {kd} N m/deg"
-            )));
-        }
-        let modal = ModalModel::uuv(k, max_element_length)?;
-        let fe = modal.frequencies_hz();
-        let t2 = uuv::TABLE2.iter().find(|(kk, _)| *kk == kd).map(|r| r.1);
-        rows.push(FrequencyRow {
-            stiffness_nm_per_deg: kd,
-            exact_hz: [ex[0], ex[1], ex[2]],
-            fe_hz: [fe[0], fe[1], fe[2]],
-            table2_hz: t2,
-            table2_error: t2.map(|t| ex[0] / t - 1.0),
-        });
-    }
-    Ok(rows)
-}
-
-/// Options of [`uuv_study`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct UuvStudyOptions {
-    /// element length bound of the FE (m); `reference-uuv.md` asks for at most 1.25 mm
-    pub max_element_length: f64,
-    /// stiffnesses of the forced-response study (N m/deg)
-    pub forced_stiffness_nm_per_deg: Vec<f64>,
-    /// orders of the forced-response study
-    pub orders: Vec<u32>,
-    /// time-domain runs (metrics of the simulated signal) besides the closed form
-    pub time_domain: Option<TimeDomainOptions>,
-    /// impact test `(record s, step s)`, run for each forced-response stiffness
-    pub impact: Option<(f64, f64)>,
-}
-
-impl Default for UuvStudyOptions {
-    fn default() -> Self {
-        Self {
-            max_element_length: 1.25e-3,
-            forced_stiffness_nm_per_deg: vec![300.0, 1000.0],
-            orders: vec![1, 2],
-            time_domain: Some(TimeDomainOptions::default()),
-            impact: Some((0.2, 1e-5)),
-        }
-    }
-}
-
-/// Everything `reference-uuv.md` says a run must report.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct UuvStudyReport {
-    /// mass and polar inertia of every part
-    pub masses: uuv::MassReport,
-    /// first three natural frequencies for k = 200..1000 N m/deg, with Table 2
-    pub frequencies: Vec<FrequencyRow>,
-    /// forced response: every stiffness x order x speed of the options
-    pub forced: Vec<ForcedPoint>,
-    /// impact tests `(k N m/deg, result)`
-    pub impact: Vec<(f64, ImpactTest)>,
-}
-
-/// The whole seed-001 study on the reference model (serde-serialisable for the command
-/// line and reports).
-pub fn uuv_study(opts: &UuvStudyOptions) -> Result<UuvStudyReport, TorsionalError> {
-    let frequencies = natural_frequencies(&uuv::STIFFNESS_NM_PER_DEG, opts.max_element_length)?;
-    let mut forced = Vec::new();
-    let mut impact = Vec::new();
-    for &kd in &opts.forced_stiffness_nm_per_deg {
-        let model = ModalModel::uuv(uuv::stiffness_from_nm_per_deg(kd), opts.max_element_length)?;
-        for &order in &opts.orders {
-            for &rpm in &uuv::SPEEDS_RPM {
-                let mut p = forced_closed_form(&model, rpm, order);
-                p.stiffness_nm_per_deg = kd;
-                if let Some(td) = &opts.time_domain {
-                    p.time_domain = Some(forced_time_domain(&model, rpm, order, td)?.0);
-                }
-                forced.push(p);
-            }
-        }
-        if let Some((dur, dt)) = opts.impact {
-            impact.push((kd, impact_test(&model, dur, dt)?));
-        }
-    }
-    Ok(UuvStudyReport {
-        masses: uuv::mass_properties(),
-        frequencies,
-        forced,
-        impact,
     })
 }

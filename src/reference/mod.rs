@@ -7,6 +7,8 @@ pub mod shaft_line;
 pub mod spinning_line;
 pub mod tmm_line;
 pub mod uuv;
+pub mod uuv_study;
+pub mod uuv_sweep;
 
 use crate::elements::constraint::revolute::RevoluteJoint;
 use crate::elements::loads::{ConstantLoad, LoadFrame, SpeedTorque, TorqueLaw};

@@ -1,7 +1,7 @@
 //! The reference UUV propulsion shaft of `reference-uuv.md` (seed 001): drive shaft,
 //! flexible coupling with two hubs, stern shaft, clamped at bearing #1 for vibration.
-//! Every number below is the reference document's; the torsional analyses built on it are
-//! in [`crate::analyses::torsional`].
+//! Every number below is the reference document's; the studies built on it are in
+//! [`super::uuv_study`] and [`super::uuv_sweep`].
 //!
 //! ```
 //! use driveline::reference::uuv;
