@@ -4,10 +4,11 @@
 //! optimisation towards equal sharing with positive reactions.
 
 use driveline::analyses::alignment::{
-    Condition, OptimiseOptions, ReactionTargets, optimise_offsets, reference_line,
+    Condition, OptimiseOptions, ReactionTargets, optimise_offsets,
 };
 use driveline::fe;
 use driveline::fe::DofMask;
+use driveline::reference::shaft_line::alignment_line;
 
 /// FE reactions (uz at TB, B1..B10) with prescribed vertical offsets (m).
 fn fe_reactions(offsets: &[f64]) -> Vec<f64> {
@@ -32,7 +33,7 @@ fn fe_reactions(offsets: &[f64]) -> Vec<f64> {
 
 #[test]
 fn reference_line_reactions_match_fe_and_are_positive() {
-    let line = reference_line();
+    let line = alignment_line();
     let r = line.solve(Condition::Cold).unwrap();
     let got: Vec<f64> = r.vertical.reactions.iter().map(|b| b.reaction).collect();
     let want = fe_reactions(&[0.0; 11]);
@@ -63,7 +64,7 @@ fn reference_line_reactions_match_fe_and_are_positive() {
 
 #[test]
 fn influence_coefficients_match_finite_differences_of_fe_reactions() {
-    let line = reference_line();
+    let line = alignment_line();
     let a = line.influence().unwrap();
     let h = 1e-4;
     let mut worst: f64 = 0.0;
@@ -93,7 +94,7 @@ fn influence_coefficients_match_finite_differences_of_fe_reactions() {
 
 #[test]
 fn hot_state_is_cold_plus_influence_times_rise() {
-    let mut line = reference_line();
+    let mut line = alignment_line();
     let rise = [0.0, 1e-4, 2e-4, 0.0, -1e-4, 0.0, 0.0, 5e-5, 0.0, 0.0, 0.0];
     for (b, r) in line.bearings.iter_mut().zip(rise) {
         b.thermal_rise[0] = r;
@@ -119,7 +120,7 @@ fn hot_state_is_cold_plus_influence_times_rise() {
 fn offsets_optimised_towards_equal_sharing_with_positive_reactions() {
     // the line bearings B1..B9 share equally (targets where required); TB and the
     // propeller's aft bearing B10 carry what equilibrium leaves them; B1..B9 move
-    let line = reference_line();
+    let line = alignment_line();
     let base = line.solve(Condition::Cold).unwrap();
     let r0: Vec<f64> = base.vertical.reactions.iter().map(|r| r.reaction).collect();
     let share = r0[1..10].iter().sum::<f64>() / 9.0;

@@ -6,9 +6,9 @@
 
 use driveline::analyses::alignment::Condition;
 use driveline::analyses::tmm::{FreeVibrationOptions, free_vibration};
+use driveline::analyses::torsional;
 use driveline::analyses::torsional::ModalModel;
-use driveline::analyses::{alignment, torsional};
-use driveline::reference::{tmm_line, uuv};
+use driveline::reference::{shaft_line, tmm_line, uuv};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -144,7 +144,7 @@ fn align_reference_line_matches_the_library() {
         "--out",
         d.to_str().unwrap(),
     ]);
-    let want = alignment::reference_line().solve(Condition::Cold).unwrap();
+    let want = shaft_line::alignment_line().solve(Condition::Cold).unwrap();
     let r = v["vertical"]["reactions"].as_array().unwrap();
     assert_eq!(r.len(), 11);
     let mut worst = 0.0f64;
@@ -160,7 +160,7 @@ fn align_reference_line_matches_the_library() {
         }
     }
     eprintln!(
-        "align hard_mounted: reactions and influence matrix vs alignment::reference_line, worst rel {worst:.1e}"
+        "align hard_mounted: reactions and influence matrix vs shaft_line::alignment_line, worst rel {worst:.1e}"
     );
     // the same line (segments, bearings, propeller weight) from the scenario: equal up to
     // station round-off in the transfer matrices

@@ -978,21 +978,3 @@ pub fn optimise_offsets(
         active: act,
     })
 }
-
-/// The reference shaft line of [`crate::reference::shaft_line`] for alignment: hollow 0.60/0.25 m
-/// steel from the flange (-1 m) to the propeller (-110 m), the thrust bearing and B1..B10
-/// as rigid bearings, the propeller's weight (30 000 kg) at -110 m.
-pub fn reference_line() -> ShaftLine {
-    use crate::reference::shaft_line::{
-        BEARING_X, FLANGE_X, PROPELLER, PROPELLER_X, THRUST_BEARING_X,
-    };
-    let mut l = ShaftLine::new(FLANGE_X, Material::steel());
-    l.segment(PROPELLER_X, 0.60, 0.25);
-    l.bearings.push(Bearing::rigid("TB", THRUST_BEARING_X));
-    for (i, &x) in BEARING_X.iter().enumerate() {
-        l.bearings.push(Bearing::rigid(&format!("B{}", i + 1), x));
-    }
-    l.weights
-        .push(("propeller".into(), PROPELLER_X, PROPELLER.0 * 9.81));
-    l
-}

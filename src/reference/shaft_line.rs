@@ -7,6 +7,7 @@
 //! 30 000 kg, polar 95 000 kg m^2, diametral 50 000 kg m^2 at x = -110.0, gravity 9.81 m/s^2
 //! along -z. Interfaces: flange, propeller, TB, B1..B10 (13 x 6 = 78 constraint modes).
 
+use crate::analyses::alignment::{Bearing, ShaftLine};
 use crate::fe::beam::ShearModel;
 use crate::fe::craig_bampton::{ModeSelection, ReductionOptions};
 use crate::fe::error::FeResult;
@@ -152,4 +153,19 @@ pub fn support_coordinates(reduced: &ReducedModel) -> FeResult<Vec<usize>> {
     }
     out.push(reduced.interface_coordinates("flange")?[3]);
     Ok(out)
+}
+
+/// The reference shaft line for alignment ([`crate::analyses::alignment`]): hollow 0.60/0.25 m
+/// steel from the flange (-1 m) to the propeller (-110 m), the thrust bearing and B1..B10
+/// as rigid bearings, the propeller's weight (30 000 kg) at -110 m.
+pub fn alignment_line() -> ShaftLine {
+    let mut l = ShaftLine::new(FLANGE_X, Material::steel());
+    l.segment(PROPELLER_X, 0.60, 0.25);
+    l.bearings.push(Bearing::rigid("TB", THRUST_BEARING_X));
+    for (i, &x) in BEARING_X.iter().enumerate() {
+        l.bearings.push(Bearing::rigid(&format!("B{}", i + 1), x));
+    }
+    l.weights
+        .push(("propeller".into(), PROPELLER_X, PROPELLER.0 * 9.81));
+    l
 }

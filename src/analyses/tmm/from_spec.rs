@@ -626,7 +626,7 @@ pub const STANDARD_GRAVITY: f64 = 9.81;
 /// (a propeller) as weights; interfaces to the rest of the train carry no lateral load (the
 /// line-alone convention, as in [`line_chain`]). Gravity is the scenario's magnitude, or
 /// [`STANDARD_GRAVITY`] when the scenario has none. For the reference gearbox scenarios
-/// this is [`crate::analyses::alignment::reference_line`].
+/// this is [`crate::reference::shaft_line::alignment_line`].
 pub fn alignment_line(
     spec: &ModelSpec,
     name: &str,
