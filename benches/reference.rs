@@ -1,5 +1,5 @@
 //! Criterion group `reference` on the two reference scenarios of
-//! `../shared/reference-gearbox.md` (12 bodies and the case, 26 bearings, 8 meshes,
+//! `docs/reference-gearbox.md` (12 bodies and the case, 26 bearings, 8 meshes,
 //! 4 quill shafts, 2 coupling joints, the 90-mode shaft line; 254 DOFs):
 //!
 //! - `compile_resilient`: scenario text (embedded) to a compiled `Model`: parse, validate,

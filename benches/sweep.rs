@@ -1,4 +1,4 @@
-//! Criterion group `sweep`: seed 001's stiffness x speed grid (8 x 9 points, orders 1x and
+//! Criterion group `sweep`: the UUV shaft paper's stiffness x speed grid (8 x 9 points, orders 1x and
 //! 2x) of the UUV shaft, closed form (modal models included) serial and parallel, and with
 //! a time-domain run in every point (rayon, 2 cores on the reference machine).
 

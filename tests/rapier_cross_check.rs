@@ -7,7 +7,8 @@
 //!
 //! Every mechanism is built twice, with the same mass, inertia, geometry and loads. Each
 //! assertion states its tolerance and why it is fair; for rapier the tolerances rest on its
-//! known behaviour (`/work/shared/rust-deps.md` section 8, and the rapier source):
+//! known behaviour (its documentation and source, and measurements made when the
+//! dependency was chosen):
 //!
 //! * impulse joints with a constant torque are exact in velocity; positions come from
 //!   symplectic Euler over substeps of `dt / num_solver_iterations`;

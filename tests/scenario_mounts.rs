@@ -186,7 +186,7 @@ fn chocked_preload_carries_moments_of_an_offset_load() {
 
 #[test]
 fn coupling_joint_reproduces_the_papers_bushing_values() {
-    // Seed 002 section 3.3: K_x = 8.82e5 N/m, K_y = K_z = 1554 N/m, K_rotY = K_rotZ =
+    // The reduction-gear paper section 3.3: K_x = 8.82e5 N/m, K_y = K_z = 1554 N/m, K_rotY = K_rotZ =
     // 19 421 N m/rad. Two bending springs K_bend = 2 K_rot a distance L = sqrt(K_rot / K_y)
     // apart must give back K_y and K_rot.
     let c = CouplingJointSpec {

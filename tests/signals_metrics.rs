@@ -163,7 +163,7 @@ fn dtft_peak(x: &[f64], dt: f64, f0: f64, half_width: f64) -> f64 {
 
 #[test]
 fn impulse_response_natural_frequencies() {
-    // seed 001's impact test: dt = 1e-4 s, 0.2 s record; two modes
+    // the UUV shaft paper's impact test: dt = 1e-4 s, 0.2 s record; two modes
     let (dt, n) = (1e-4, 2000);
     let modes = [(335.0, 0.02, 1.0), (1210.0, 0.01, 0.4)];
     let x = sampled(n, dt, |t| {

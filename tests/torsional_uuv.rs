@@ -1,4 +1,4 @@
-//! The UUV torsional studies of seed 001 on the model of `reference-uuv.md`: masses,
+//! The UUV torsional studies of the UUV shaft paper on the model of `reference-uuv.md`: masses,
 //! natural frequencies against Table 2 (exact TMM and mesh-converged FE), the tridiagonal
 //! eigensolver, the closed-form forced response against the exact undamped TMM response
 //! and against time integration (RMS, PPV, FFA), and the impact test.
