@@ -16,8 +16,9 @@
 use criterion::{
     BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
 };
-use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
+use driveline::analyses::synthesis::{Objective, SynthesisOptions};
 use driveline::model::{Model, State};
+use driveline::reference::gearbox::{paper_synthesis_options, synthesize_reference};
 use driveline::reference::{GearPair, ReferenceGearbox};
 use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
 use driveline::solvers::linearize::LinearizeOptions;
@@ -114,7 +115,7 @@ fn bench(c: &mut Criterion) {
     bench_campbell(&mut g, "campbell_100", &hard, &s, &copts);
     let sopts = SynthesisOptions {
         objective: Objective::Coupled,
-        ..SynthesisOptions::default()
+        ..paper_synthesis_options()
     };
     g.bench_function("synthesize", |b| {
         b.iter(|| {

@@ -8,10 +8,11 @@ use driveline::analyses::suspension::SuspensionDesign;
 use driveline::analyses::suspension_full::{
     SuspensionFullError, SuspensionStudy, read_layout, suspension_comparison, with_design,
 };
-use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
+use driveline::analyses::synthesis::{Objective, SynthesisOptions};
 use driveline::io::scenario::Scenario;
 use driveline::model::State;
 use driveline::reference::ReferenceGearbox;
+use driveline::reference::gearbox::{paper_synthesis_options, synthesize_reference};
 use driveline::solvers::steady::SteadyOptions;
 
 #[test]
@@ -102,7 +103,7 @@ fn synthesis_optimum_satisfies_the_constraints_rerun_from_its_file() {
         objective: Objective::Coupled,
         // few evaluations: the first COBYLA steps already lower the objective a lot
         max_evaluations: 40,
-        ..SynthesisOptions::default()
+        ..paper_synthesis_options()
     };
     let r = synthesize_reference(&opts).unwrap();
     print!("{}", r.table());

@@ -3,7 +3,10 @@
 
 pub mod alignment;
 pub mod chock;
+pub mod compare;
 pub mod report;
+pub mod roles;
+pub mod settle;
 pub mod signals;
 pub mod suspension;
 pub mod suspension_full;

@@ -2,10 +2,23 @@
 //! by the scenario's names, in SI units. Serialises to the stable JSON keys of the
 //! command-line contract (`steady_state.speeds_rad_s`, `bearings[]`, `meshes[]`,
 //! `couplings[]`, `case`, `isolators[]`).
+//!
+//! Each section takes its elements by [`Role`] (see [`crate::analyses::roles`]):
+//! - `bearings`: every Bearing-role element (gearbox bearings, shaft-line supports), its
+//!   force outputs;
+//! - `isolators`: every Mount-role element, its force outputs;
+//! - `meshes`: every Mesh-role element;
+//! - `couplings`: every Coupling-role element that measures a misalignment (reports its
+//!   deflection);
+//! - `case`: the motion of the case ([`roles::case_body`]: the body on the mounts, or the
+//!   housing of the bearings of a hard-mounted train).
 
+use crate::analyses::roles;
+use crate::error::SolveError;
 use crate::model::nodes::NodeInit;
-use crate::model::{ElementId, Model, Params, State};
-use crate::spec::{CouplingJointSpec, ModelSpec};
+use crate::model::{BodyInfo, ElementId, Model, Params, Role, State};
+use crate::solvers::steady::{SteadyOptions, SteadyReport};
+use crate::spec::{CouplingJointSpec, MisalignmentLimits, ModelSpec};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -50,6 +63,46 @@ pub struct Misalignment {
     pub theta_z_rad: f64,
 }
 
+impl Misalignment {
+    /// Names and units of the components, in the order of [`Misalignment::values`].
+    pub const COMPONENTS: [(&'static str, &'static str); 5] = [
+        ("dx", "m"),
+        ("dy", "m"),
+        ("dz", "m"),
+        ("theta_y", "rad"),
+        ("theta_z", "rad"),
+    ];
+
+    /// The components `[dx, dy, dz, theta_y, theta_z]`.
+    pub fn values(&self) -> [f64; 5] {
+        [
+            self.dx_m,
+            self.dy_m,
+            self.dz_m,
+            self.theta_y_rad,
+            self.theta_z_rad,
+        ]
+    }
+}
+
+/// The allowed range `(min, max)` of each misalignment component, in the order of
+/// [`Misalignment::values`] (seed 002 Table 2: the axial one is one-sided, the others
+/// symmetric).
+pub fn allowed_ranges(l: &MisalignmentLimits) -> [(f64, f64); 5] {
+    [
+        (l.dx_min, l.dx_max),
+        (-l.dy, l.dy),
+        (-l.dz, l.dz),
+        (-l.theta_y, l.theta_y),
+        (-l.theta_z, l.theta_z),
+    ]
+}
+
+/// Whether `x` is within `range` (a NaN is not).
+pub fn in_range(x: f64, range: (f64, f64)) -> bool {
+    x >= range.0 && x <= range.1
+}
+
 /// A coupling joint and its limits (paper Table 2).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CouplingReport {
@@ -81,7 +134,7 @@ pub struct SteadyStateReport {
     pub meshes: Vec<MeshReport>,
     /// Coupling joints.
     pub couplings: Vec<CouplingReport>,
-    /// The case (if the model has a body named `case`).
+    /// The case ([`roles::case_body`]), if the model has one.
     pub case: Option<CaseMotion>,
     /// Isolators and their loads.
     pub isolators: Vec<BearingLoad>,
@@ -101,12 +154,30 @@ fn get(o: &BTreeMap<String, f64>, k: &str) -> f64 {
 
 fn within(limits: &CouplingJointSpec, m: &Misalignment) -> Option<bool> {
     limits.limits.as_ref().map(|l| {
-        m.dx_m >= l.dx_min
-            && m.dx_m <= l.dx_max
-            && m.dy_m.abs() <= l.dy
-            && m.dz_m.abs() <= l.dz
-            && m.theta_y_rad.abs() <= l.theta_y
-            && m.theta_z_rad.abs() <= l.theta_z
+        m.values()
+            .iter()
+            .zip(allowed_ranges(l))
+            .all(|(x, r)| in_range(*x, r))
+    })
+}
+
+/// The motion of `body` from its installed pose at `state`.
+fn motion_of(model: &Model, state: &State, body: &BodyInfo) -> Option<CaseMotion> {
+    let node = &model.nodes()[body.node.index()];
+    let NodeInit::Rigid {
+        position,
+        orientation,
+        ..
+    } = &node.init
+    else {
+        return None;
+    };
+    let p = &state.rigid[node.config_offset];
+    let d = p.position - position;
+    let rot = (p.orientation * orientation.inverse()).scaled_axis();
+    Some(CaseMotion {
+        displacement_m: [d.x, d.y, d.z],
+        rotation_rad: [rot.x, rot.y, rot.z],
     })
 }
 
@@ -135,22 +206,8 @@ impl SteadyStateReport {
                 b.name.clone(),
                 axis.dot(&nalgebra::Vector3::new(w[3], w[4], w[5])),
             );
-            if b.name == "case" {
-                if let NodeInit::Rigid {
-                    position,
-                    orientation,
-                    ..
-                } = &node.init
-                {
-                    let d = p.position - position;
-                    let rot = (p.orientation * orientation.inverse()).scaled_axis();
-                    r.case = Some(CaseMotion {
-                        displacement_m: [d.x, d.y, d.z],
-                        rotation_rad: [rot.x, rot.y, rot.z],
-                    });
-                }
-            }
         }
+        r.case = roles::case_body(model).and_then(|b| motion_of(model, state, b));
         for (i, e) in model.elements().iter().enumerate() {
             let id = ElementId(i);
             let load = |o: &BTreeMap<String, f64>| {
@@ -165,10 +222,10 @@ impl SteadyStateReport {
                     magnitude_n: (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt(),
                 }
             };
-            match e.kind() {
-                "bearing" | "support" => r.bearings.push(load(&output(model, params, id, state))),
-                "isolator" => r.isolators.push(load(&output(model, params, id, state))),
-                "gear_mesh" => {
+            match e.role() {
+                Role::Bearing => r.bearings.push(load(&output(model, params, id, state))),
+                Role::Mount => r.isolators.push(load(&output(model, params, id, state))),
+                Role::Mesh => {
                     let o = output(model, params, id, state);
                     r.meshes.push(MeshReport {
                         name: e.name().to_string(),
@@ -178,8 +235,12 @@ impl SteadyStateReport {
                         force_n: get(&o, "mesh_force_n"),
                     });
                 }
-                "coupling_joint" => {
+                Role::Coupling => {
                     let o = output(model, params, id, state);
+                    // a coupling that does not measure its misalignment has no row here
+                    if !o.contains_key("deflection_dx_m") {
+                        continue;
+                    }
                     let m = Misalignment {
                         dx_m: get(&o, "deflection_dx_m"),
                         dy_m: get(&o, "deflection_dy_m"),
@@ -260,6 +321,101 @@ impl SteadyStateReport {
     pub fn mesh(&self, name: &str) -> Option<&MeshReport> {
         self.meshes.iter().find(|m| m.name == name)
     }
+
+    /// Coupling `name`.
+    pub fn coupling(&self, name: &str) -> Option<&CouplingReport> {
+        self.couplings.iter().find(|c| c.name == name)
+    }
+}
+
+/// The body speed that changes most across a settled run's averaging window, relative to
+/// its mean: `|mean of second half - mean of first half| / |mean|`. A settled run has
+/// round-off here; a run still winding up shows it, so an average is never passed off as
+/// steady.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SpeedDrift {
+    /// The body.
+    pub body: String,
+    /// Its relative drift.
+    pub relative: f64,
+}
+
+impl SpeedDrift {
+    /// The largest drift over `samples` (reports in time order; `None` for fewer than 4).
+    /// Only spinning bodies count: a body whose mean speed is below 1e-3 of the fastest
+    /// body's (a case rocking on its mounts, a body at rest) has no meaningful relative
+    /// drift.
+    pub fn largest(samples: &[SteadyStateReport]) -> Option<Self> {
+        if samples.len() < 4 {
+            return None;
+        }
+        let half = samples.len() / 2;
+        let mean = |s: &[SteadyStateReport], k: &str| {
+            s.iter().map(|r| r.speeds_rad_s[k]).sum::<f64>() / s.len() as f64
+        };
+        let halves: Vec<(&String, f64, f64)> = samples[0]
+            .speeds_rad_s
+            .keys()
+            .map(|k| (k, mean(&samples[..half], k), mean(&samples[half..], k)))
+            .collect();
+        let fastest = halves
+            .iter()
+            .map(|(_, a, b)| (0.5 * (a + b)).abs())
+            .fold(0.0, f64::max);
+        let mut worst: Option<SpeedDrift> = None;
+        for (k, a, b) in halves {
+            let m = 0.5 * (a + b);
+            if !(m.abs() > 1e-3 * fastest) || m.abs() < 1e-9 {
+                continue;
+            }
+            let d = (b - a).abs() / m.abs();
+            if worst.as_ref().is_none_or(|w| d > w.relative) {
+                worst = Some(SpeedDrift {
+                    body: k.clone(),
+                    relative: d,
+                });
+            }
+        }
+        worst
+    }
+}
+
+/// The direct steady state of a scenario and its report.
+#[derive(Clone, Debug)]
+pub struct DirectSteadyState {
+    /// The report.
+    pub report: SteadyStateReport,
+    /// The solver's convergence report.
+    pub solver: SteadyReport,
+    /// The steady state.
+    pub state: State,
+    /// Wall time (s).
+    pub wall_s: f64,
+}
+
+/// Solve the direct steady state of `model` (compiled from `spec`), with the scenario's
+/// `steady_tolerance` as both convergence tests of the Newton iteration (the
+/// configuration correction, m or rad, and the relative speed correction), and report it.
+pub fn direct_steady_state(
+    spec: &ModelSpec,
+    model: &Model,
+) -> Result<DirectSteadyState, SolveError> {
+    let t0 = std::time::Instant::now();
+    let params = model.params();
+    let mut state = State::initial(model);
+    let mut opts = SteadyOptions::default();
+    if let Some(tol) = spec.analysis.steady_tolerance {
+        opts.abs_tol = tol;
+        opts.speed_tol = tol;
+    }
+    let solver = opts.solve(model, &params, &mut state)?;
+    let wall_s = t0.elapsed().as_secs_f64();
+    Ok(DirectSteadyState {
+        report: SteadyStateReport::measure(model, &params, &state, Some(spec)),
+        solver,
+        state,
+        wall_s,
+    })
 }
 
 impl SteadyStateReport {

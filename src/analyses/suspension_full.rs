@@ -17,7 +17,9 @@
 //!   the 6x6 mode of largest MAC of the case's rigid motion (mass-weighted with the 6x6
 //!   mass matrix).
 //!
-//! The suspended assembly is the case plus every body held by a bearing on it (the rotors
+//! The suspended body is the one the model's mounts carry
+//! ([`crate::analyses::roles::suspended_body`]) unless the caller names it. The suspended
+//! assembly is that body (the case) plus every body held by a bearing on it (the rotors
 //! of the gearbox): at suspension frequencies (5-100 Hz) the 1e9 N/m gearbox bearings are
 //! rigid, so the rotors move with the case laterally; about their spin axes the rotors are
 //! only held by the meshes and the line, so their polar inertia is counted once with the
@@ -35,9 +37,10 @@
 //! }
 //! ```
 
+use crate::analyses::roles;
 use crate::analyses::suspension;
 use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError};
-use crate::model::{Model, Params, State};
+use crate::model::{Model, Params, Role, State};
 use crate::solvers::linearize::{LinearError, LinearizeOptions};
 use crate::solvers::modal::{ModalMethod, ModalOptions};
 use crate::solvers::steady::SteadyOptions;
@@ -56,6 +59,17 @@ pub enum SuspensionFullError {
     /// The scenario has no body of that name.
     #[error("no body '{0}' in the scenario (the suspended case)")]
     NoBody(String),
+    /// No body was named and the mounts do not carry exactly one.
+    #[error(
+        "model '{scenario}': no suspended body (the mounts carry {}); name it",
+        if .found.is_empty() { "none".to_string() } else { .found.join(", ") }
+    )]
+    NoSuspendedBody {
+        /// Scenario name.
+        scenario: String,
+        /// The bodies the mounts carry.
+        found: Vec<String>,
+    },
     /// The mounts of the case do not follow seed 002's eight-isolator layout.
     #[error(
         "mount '{mount}' on '{body}': {why} (seed 002 section 6 layout: six vertical isolators at (+/-x_A | 0, +/-y_A, z_A), two axial at (x_B, +/-y_B, z_B), one K_a and K_r)"
@@ -335,8 +349,8 @@ pub fn assembly_inertia(
 /// Options of [`suspension_comparison`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SuspensionStudy {
-    /// The suspended body.
-    pub body: String,
+    /// The suspended body (`None`: the one the model's mounts carry).
+    pub body: Option<String>,
     /// Smallest MAC of a full-model mode's case motion with the 6x6 mode it is paired with.
     pub min_mac: f64,
     /// Compute the full-model modes (the expensive part); `false` gives closed form and 6x6
@@ -347,7 +361,7 @@ pub struct SuspensionStudy {
 impl Default for SuspensionStudy {
     fn default() -> Self {
         Self {
-            body: "case".into(),
+            body: None,
             // one half: the case moves mostly as in that 6x6 mode (MAC is a squared cosine)
             min_mac: 0.5,
             full_model: true,
@@ -512,6 +526,55 @@ pub fn isolators_about(
         .collect()
 }
 
+/// The suspended body of `model` (compiled from the scenario `scenario`): `body` when
+/// given, else the one body the mounts carry.
+pub fn suspended_body(
+    model: &Model,
+    body: Option<&str>,
+    scenario: &str,
+) -> Result<String, SuspensionFullError> {
+    if let Some(b) = body {
+        return Ok(b.to_string());
+    }
+    roles::suspended_body(model)
+        .map(|b| b.name.clone())
+        .ok_or_else(|| SuspensionFullError::NoSuspendedBody {
+            scenario: scenario.into(),
+            found: roles::mounted_bodies(model)
+                .iter()
+                .map(|b| b.name.clone())
+                .collect(),
+        })
+}
+
+/// The suspension of a model already solved (`spec` compiled into `model`, its direct
+/// steady state `state`), when it has one on seed 002's eight-isolator layout: `None`
+/// when no body is suspended, or when its mounts do not follow that layout (the closed
+/// form and the 6x6 are defined for it only).
+pub fn suspension_at(
+    spec: &ModelSpec,
+    model: &Model,
+    params: &Params,
+    state: &State,
+    study: &SuspensionStudy,
+) -> Result<Option<SuspensionComparison>, SuspensionFullError> {
+    let Ok(body) = suspended_body(model, study.body.as_deref(), &spec.name) else {
+        return Ok(None);
+    };
+    let Ok(layout) = read_layout(spec, &body) else {
+        return Ok(None);
+    };
+    let assembly = assembly_inertia(spec, model, state, &body)?;
+    compare_solved(
+        spec,
+        &layout,
+        &assembly,
+        Some((model, params, state)),
+        study,
+    )
+    .map(Some)
+}
+
 /// Closed form, coupled 6x6 and (optionally) full-model suspension modes of the resilient
 /// scenario `spec`, all about its direct steady state (see the module docs).
 pub fn suspension_comparison(
@@ -519,7 +582,6 @@ pub fn suspension_comparison(
     study: &SuspensionStudy,
 ) -> Result<SuspensionComparison, SuspensionFullError> {
     let name = spec.name.clone();
-    let layout = read_layout(spec, &study.body)?;
     let model_err = |e: String| SuspensionFullError::Model {
         scenario: name.clone(),
         why: e,
@@ -536,7 +598,9 @@ pub fn suspension_comparison(
             scenario: name.clone(),
             why: e.to_string(),
         })?;
-    let assembly = assembly_inertia(spec, &model, &state, &study.body)?;
+    let body = suspended_body(&model, study.body.as_deref(), &name)?;
+    let layout = read_layout(spec, &body)?;
+    let assembly = assembly_inertia(spec, &model, &state, &body)?;
     compare_solved(
         spec,
         &layout,
@@ -577,7 +641,17 @@ pub fn compare_solved(
         .collect();
     let mut full = Vec::new();
     if let (true, Some((model, params, state))) = (study.full_model, solved) {
-        full = full_modes(model, params, state, assembly, &coupled, &mm, study, &name)?;
+        full = full_modes(
+            model,
+            params,
+            state,
+            &layout.body,
+            assembly,
+            &coupled,
+            &mm,
+            study,
+            &name,
+        )?;
     }
     Ok(SuspensionComparison {
         scenario: name,
@@ -594,6 +668,7 @@ fn full_modes(
     model: &Model,
     params: &Params,
     state: &State,
+    body: &str,
     assembly: &AssemblyInertia,
     coupled: &[CoupledMode],
     mm: &Matrix6<f64>,
@@ -618,13 +693,16 @@ fn full_modes(
     }
     .modes(&lin)
     .map_err(lin_err)?;
-    let case = lin.dof_index(&study.body, 0).map_err(lin_err)?;
+    let case = lin.dof_index(body, 0).map_err(lin_err)?;
     let case_pos = state.rigid[model.nodes()[model
-        .node_id(&study.body)
-        .ok_or_else(|| SuspensionFullError::NoBody(study.body.clone()))?
+        .node_id(body)
+        .ok_or_else(|| SuspensionFullError::NoBody(body.into()))?
         .index()]
     .config_offset]
         .position;
+    let mounts: Vec<&str> = roles::elements_with(model, Role::Mount)
+        .map(|(_, e)| e.name())
+        .collect();
     let lever = Vector3::from(assembly.centre_of_mass) - case_pos;
     let phis: Vec<Vector6<f64>> = coupled.iter().map(|c| Vector6::from(c.shape)).collect();
     // Every elastic mode: its isolator strain share, the assembly's kinetic share and the
@@ -644,7 +722,7 @@ fn full_modes(
         let iso: f64 = m
             .strain_energy
             .iter()
-            .filter(|e| e.kind == "isolator")
+            .filter(|e| mounts.contains(&e.name.as_str()))
             .map(|e| e.fraction)
             .sum();
         let ke: f64 = assembly.bodies.iter().map(|b| m.kinetic_fraction(b)).sum();

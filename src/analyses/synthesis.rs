@@ -1,9 +1,12 @@
 //! Synthesis of the gearbox suspension (issue 6, part 6; seed 002 section 6, Table 2,
 //! Table 3, Fig. 12): minimise the highest suspension frequency over the eight design
 //! variables `K_a, K_r, x_A, y_A, z_A, x_B, y_B, z_B` within the Table 2 bounds, subject to
-//! the coupling-joint misalignments within their limits and the bearing loads `R_TBz`,
-//! `R_GB1`, `R_GB2` within 85-115 % of the hard-mounted steady state, all evaluated on the
-//! full model with its direct steady state.
+//! the coupling-joint misalignments within their limits and the bearing loads the caller
+//! names ([`SynthesisOptions::loads`]) within a band (85-115 %) of the hard-mounted steady
+//! state, all evaluated on the full model with its direct steady state. The paper's
+//! choices (the thrust bearing's vertical reaction and the bull-gear bearings' loads, the
+//! gearbox case as the suspended body) are
+//! [`crate::reference::gearbox::paper_synthesis_options`].
 //!
 //! # Method
 //! COBYLA (Powell's derivative-free linear approximations; the `cobyla` crate, constraints
@@ -19,20 +22,22 @@
 //! [`SynthesisResult::evaluations`].
 //!
 //! ```no_run
-//! use driveline::analyses::synthesis::{Objective, SynthesisOptions, synthesize_reference};
-//! let r = synthesize_reference(&SynthesisOptions { objective: Objective::Coupled, ..Default::default() }).unwrap();
+//! use driveline::analyses::synthesis::{Objective, SynthesisOptions};
+//! use driveline::reference::gearbox::{paper_synthesis_options, synthesize_reference};
+//! let opts = SynthesisOptions { objective: Objective::Coupled, ..paper_synthesis_options() };
+//! let r = synthesize_reference(&opts).unwrap();
 //! print!("{}", r.table());
 //! assert!(r.optimum.feasible);
 //! ```
 
+use crate::analyses::compare::Quantity;
 use crate::analyses::report::SteadyStateReport;
 use crate::analyses::suspension::{DESIGN_BOUNDS, DESIGN_VARIABLES, SuspensionDesign};
 use crate::analyses::suspension_full::{
     AssemblyInertia, MountLayout, SuspensionFullError, SuspensionStudy, assembly_inertia,
-    compare_solved, read_layout, with_design,
+    compare_solved, read_layout, suspended_body, with_design,
 };
 use crate::model::{Model, Params, State};
-use crate::reference::ReferenceGearbox;
 use crate::solvers::steady::SteadyOptions;
 use crate::spec::{GROUND, JointSpec, ModelSpec};
 use serde::Serialize;
@@ -89,6 +94,61 @@ pub enum SynthesisError {
     Start(String),
 }
 
+/// Which part of a bearing's load a [`LoadConstraint`] holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LoadComponent {
+    /// The magnitude of the force.
+    Magnitude,
+    /// The vertical (global z) reaction.
+    Vertical,
+}
+
+/// A bearing load kept within [`SynthesisOptions::load_band`] of its hard-mounted value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadConstraint {
+    /// The bearing (or shaft-line support).
+    pub bearing: String,
+    /// Which part of its load.
+    pub component: LoadComponent,
+}
+
+impl LoadConstraint {
+    /// The magnitude of `bearing`'s load.
+    pub fn magnitude(bearing: &str) -> Self {
+        Self {
+            bearing: bearing.into(),
+            component: LoadComponent::Magnitude,
+        }
+    }
+
+    /// The vertical reaction of `bearing`.
+    pub fn vertical(bearing: &str) -> Self {
+        Self {
+            bearing: bearing.into(),
+            component: LoadComponent::Vertical,
+        }
+    }
+
+    /// Its label in constraint names and [`SynthesisResult::hard_loads_n`]: the bearing,
+    /// with ` z` for the vertical reaction.
+    pub fn label(&self) -> String {
+        match self.component {
+            LoadComponent::Magnitude => self.bearing.clone(),
+            LoadComponent::Vertical => format!("{} z", self.bearing),
+        }
+    }
+
+    /// Its value in report `r`.
+    fn value(&self, r: &SteadyStateReport) -> Option<f64> {
+        let bearing = self.bearing.clone();
+        match self.component {
+            LoadComponent::Magnitude => Quantity::BearingLoad { bearing },
+            LoadComponent::Vertical => Quantity::BearingReaction { bearing, axis: 2 },
+        }
+        .value(r)
+    }
+}
+
 /// Options of the synthesis.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SynthesisOptions {
@@ -100,10 +160,12 @@ pub struct SynthesisOptions {
     pub rho_begin: f64,
     /// Relative change of the objective at which COBYLA stops.
     pub ftol_rel: f64,
+    /// The bearing loads held within `load_band` of the hard-mounted state.
+    pub loads: Vec<LoadConstraint>,
     /// Allowed band of the constrained bearing loads relative to the hard-mounted state.
     pub load_band: (f64, f64),
-    /// The suspended body.
-    pub body: String,
+    /// The suspended body (`None`: the one the model's mounts carry).
+    pub body: Option<String>,
     /// A constraint whose normalised value is below this at the optimum is active.
     pub active_tolerance: f64,
 }
@@ -117,9 +179,10 @@ impl Default for SynthesisOptions {
             // small enough not to leave the region where the start is feasible
             rho_begin: 0.1,
             ftol_rel: 1e-6,
+            loads: Vec::new(),
             // seed 002 Table 2
             load_band: (0.85, 1.15),
-            body: "case".into(),
+            body: None,
             // 1 % of a constraint's range (loads: 1 % of R_hard; misalignments 1 % of the limit)
             active_tolerance: 1e-2,
         }
@@ -184,7 +247,8 @@ pub struct SynthesisResult {
     pub scenario: String,
     /// Objective used.
     pub objective: Objective,
-    /// Bearing loads of the hard-mounted reference (N): `TB z`, `GB1`, `GB2`.
+    /// The constrained bearing loads of the hard-mounted reference (N), by
+    /// [`LoadConstraint::label`].
     pub hard_loads_n: Vec<(String, f64)>,
     /// Mass properties of the suspended assembly.
     pub assembly: AssemblyInertia,
@@ -212,20 +276,6 @@ pub struct Synthesis {
     assembly: AssemblyInertia,
     hard: Vec<(String, f64)>,
     opts: SynthesisOptions,
-}
-
-/// The constrained bearings (seed 002 Table 2): the thrust bearing's vertical reaction and
-/// the bull-gear bearings' load magnitudes.
-const LOADS: [(&str, bool); 3] = [("TB", true), ("GB1", false), ("GB2", false)];
-
-fn load_of(r: &SteadyStateReport, name: &str, vertical: bool) -> Option<f64> {
-    r.bearing(name).map(|b| {
-        if vertical {
-            b.force_n[2]
-        } else {
-            b.magnitude_n
-        }
-    })
 }
 
 /// The hard-mounted counterpart of a resilient scenario: the body's mounts replaced by a
@@ -286,20 +336,10 @@ fn unscale(i: usize, u: f64) -> f64 {
     }
 }
 
-impl Synthesis {
-    /// Set up from a resilient scenario; the hard-mounted reference is the same scenario
-    /// with the case fixed to ground ([`hard_mounted`]).
-    pub fn new(spec: &ModelSpec, opts: SynthesisOptions) -> Result<Self, SynthesisError> {
-        let hard = hard_mounted(spec, &opts.body)?;
-        Self::with_reference(spec, &hard, opts)
-    }
-
-    /// Set up with an explicit hard-mounted reference scenario.
-    pub fn with_reference(
-        spec: &ModelSpec,
-        hard: &ModelSpec,
-        opts: SynthesisOptions,
-    ) -> Result<Self, SynthesisError> {
+impl SynthesisOptions {
+    /// Reject options the optimiser cannot work with.
+    fn check(&self) -> Result<(), SynthesisError> {
+        let opts = self;
         if !(opts.rho_begin > 0.0 && opts.rho_begin <= 0.5) {
             return Err(SynthesisError::InvalidOption(format!(
                 "rho_begin must be in (0, 0.5] (scaled variables), got {}",
@@ -318,27 +358,69 @@ impl Synthesis {
                 "load band must contain 1, got ({lo}, {hi})"
             )));
         }
-        let layout = read_layout(spec, &opts.body)?;
+        Ok(())
+    }
+}
+
+impl Synthesis {
+    /// Set up from a resilient scenario; the hard-mounted reference is the same scenario
+    /// with the suspended body fixed to ground ([`hard_mounted`]).
+    pub fn new(spec: &ModelSpec, opts: SynthesisOptions) -> Result<Self, SynthesisError> {
+        Self::setup(spec, None, opts)
+    }
+
+    /// Set up with an explicit hard-mounted reference scenario.
+    pub fn with_reference(
+        spec: &ModelSpec,
+        hard: &ModelSpec,
+        opts: SynthesisOptions,
+    ) -> Result<Self, SynthesisError> {
+        Self::setup(spec, Some(hard), opts)
+    }
+
+    /// The problem of the resilient `spec` against the load reference `hard` (`None`:
+    /// [`hard_mounted`] of `spec`).
+    fn setup(
+        spec: &ModelSpec,
+        hard: Option<&ModelSpec>,
+        opts: SynthesisOptions,
+    ) -> Result<Self, SynthesisError> {
+        opts.check()?;
+        // a named body is checked against the scenario before anything is solved; one not
+        // named is found in the solved model
+        let (body, resilient) = match &opts.body {
+            Some(b) => (b.clone(), None),
+            None => {
+                let solved = solve(spec)?;
+                (suspended_body(&solved.0, None, &spec.name)?, Some(solved))
+            }
+        };
+        let derived;
+        let hard = match hard {
+            Some(h) => h,
+            None => {
+                derived = hard_mounted(spec, &body)?;
+                &derived
+            }
+        };
+        let layout = read_layout(spec, &body)?;
         let (hm, hp, hs) = solve(hard)?;
         let hr = SteadyStateReport::measure(&hm, &hp, &hs, Some(hard));
         let mut loads = Vec::new();
-        for (b, vertical) in LOADS {
-            let v = load_of(&hr, b, vertical)
-                .ok_or_else(|| SynthesisError::MissingBearing(b.into()))?;
+        for c in &opts.loads {
+            let v = c
+                .value(&hr)
+                .ok_or_else(|| SynthesisError::MissingBearing(c.bearing.clone()))?;
             if v == 0.0 {
-                return Err(SynthesisError::ZeroLoad(b.into()));
+                return Err(SynthesisError::ZeroLoad(c.bearing.clone()));
             }
-            loads.push((
-                if vertical {
-                    format!("{b} z")
-                } else {
-                    b.to_string()
-                },
-                v,
-            ));
+            loads.push((c.label(), v));
         }
-        let (rm, _, rs) = solve(spec)?;
-        let assembly = assembly_inertia(spec, &rm, &rs, &opts.body)?;
+        let (rm, _, rs) = match resilient {
+            Some(solved) => solved,
+            None => solve(spec)?,
+        };
+        let assembly = assembly_inertia(spec, &rm, &rs, &body)?;
         Ok(Self {
             spec: spec.clone(),
             layout,
@@ -432,8 +514,8 @@ impl Synthesis {
             );
         }
         let (lo, hi) = self.opts.load_band;
-        for ((b, vertical), (label, r0)) in LOADS.iter().zip(&self.hard) {
-            let r = load_of(&report, b, *vertical).unwrap_or(f64::NAN) / r0;
+        for (c, (label, r0)) in self.opts.loads.iter().zip(&self.hard) {
+            let r = c.value(&report).unwrap_or(f64::NAN) / r0;
             for (side, v) in [("lower", r - lo), ("upper", hi - r)] {
                 cons.push(ConstraintValue {
                     name: format!("{label} load ratio ({side})"),
@@ -444,7 +526,7 @@ impl Synthesis {
             }
         }
         let study = SuspensionStudy {
-            body: self.opts.body.clone(),
+            body: Some(self.layout.body.clone()),
             full_model: objective == Objective::Full,
             ..SuspensionStudy::default()
         };
@@ -617,13 +699,6 @@ impl Synthesis {
     }
 }
 
-/// The synthesis of the embedded reference (resilient scenario, hard-mounted reference).
-pub fn synthesize_reference(opts: &SynthesisOptions) -> Result<SynthesisResult, SynthesisError> {
-    let res = ReferenceGearbox::resilient().spec();
-    let hard = ReferenceGearbox::hard().spec();
-    Synthesis::with_reference(&res, &hard, opts.clone())?.run()
-}
-
 impl SynthesisResult {
     /// The Table 3-like history: iteration, variables, the six frequencies and the worst
     /// constraint; then the optimum's active constraints.
@@ -643,7 +718,13 @@ impl SynthesisResult {
         for v in DESIGN_VARIABLES {
             s += &format!(" {v:>9}");
         }
-        s += "   frequencies (Hz)                            max Hz   R_TBz  R_GB1  R_GB2 (x hard)  misalign. margin  worst constraint\n";
+        // one column per constrained load, `R_<label>` (e.g. `R_GB1`), as a ratio to its
+        // hard-mounted value
+        s += "   frequencies (Hz)                            max Hz ";
+        for (label, _) in &self.hard_loads_n {
+            s += &format!(" {:>6}", format!("R_{}", label.replace(' ', "")));
+        }
+        s += " (x hard)  misalign. margin  worst constraint\n";
         for r in &self.history {
             let e = &r.evaluation;
             s += &format!("  {:>4} {:>5}", r.iteration, e.number);
@@ -661,10 +742,11 @@ impl SynthesisResult {
             s += &format!(" {:>9.3}", e.objective_hz);
             // the constraint values: load ratios, and the smallest misalignment margin
             // (1 = no misalignment, 0 = at a limit)
-            let ratio = |prefix: &str| {
+            let ratio = |label: &str| {
+                let name = format!("{label} load ratio");
                 e.constraints
                     .iter()
-                    .find(|c| c.name.starts_with(prefix) && c.name.contains("load ratio"))
+                    .find(|c| c.name.starts_with(&name))
                     .map_or(f64::NAN, |c| c.quantity)
             };
             let margin = e
@@ -673,13 +755,11 @@ impl SynthesisResult {
                 .filter(|c| !c.name.contains("load ratio"))
                 .map(|c| c.value)
                 .fold(f64::INFINITY, f64::min);
-            s += &format!(
-                "  {:>6.3} {:>6.3} {:>6.3}          {:>8.3}",
-                ratio("TB"),
-                ratio("GB1"),
-                ratio("GB2"),
-                margin
-            );
+            s += " ";
+            for (label, _) in &self.hard_loads_n {
+                s += &format!(" {:>6.3}", ratio(label));
+            }
+            s += &format!("          {margin:>8.3}");
             if let Some(w) = e.worst() {
                 s += &format!("          {} {:.3}", w.name, w.value);
             }

@@ -21,6 +21,10 @@ pub mod tmm;
 pub mod transient;
 
 use clap::{Parser, Subcommand};
+use driveline::analyses::settle::SettleError;
+use driveline::analyses::suspension_full::SuspensionFullError;
+use driveline::analyses::synthesis::SynthesisError;
+use driveline::error::SolveError;
 use driveline::io::scenario::{BUILTIN, ScenarioError};
 use std::process::ExitCode;
 
@@ -109,6 +113,46 @@ pub enum CliError {
     /// A solver failed.
     #[error("{0}")]
     Solve(String),
+    /// The direct steady state of a scenario failed.
+    #[error("{file}: steady state failed: {source}")]
+    Steady {
+        /// The scenario's file (or built-in name).
+        file: String,
+        /// Why (boxed: it is large, and errors are the rare path).
+        source: Box<SolveError>,
+    },
+    /// The time integration of a scenario failed.
+    #[error("{file}: {source}")]
+    Run {
+        /// The scenario's file (or built-in name).
+        file: String,
+        /// Why (boxed: it is large, and errors are the rare path).
+        source: Box<SettleError>,
+    },
+    /// The suspension modes of a scenario failed.
+    #[error("{file}: suspension modes: {source}")]
+    Suspension {
+        /// The scenario's file (or built-in name).
+        file: String,
+        /// Why (boxed: it is large, and errors are the rare path).
+        source: Box<SuspensionFullError>,
+    },
+    /// The suspension synthesis of a scenario failed.
+    #[error("{file}: {source}")]
+    Synthesis {
+        /// The scenario's file (or built-in name).
+        file: String,
+        /// Why (boxed: it is large, and errors are the rare path).
+        source: Box<SynthesisError>,
+    },
+    /// A command-line option has a value the command cannot use.
+    #[error("{flag}: {reason}")]
+    Argument {
+        /// The option, e.g. `--end-time`.
+        flag: &'static str,
+        /// What is wrong with its value.
+        reason: String,
+    },
     /// Writing results failed.
     #[error("{0}")]
     Output(String),

@@ -5,9 +5,7 @@
 //! the closed form and the coupled 6x6 (seed 002 section 6).
 
 use super::{CliError, print_json};
-use driveline::analyses::suspension_full::{
-    SuspensionStudy, assembly_inertia, compare_solved, read_layout,
-};
+use driveline::analyses::suspension_full::{SuspensionComparison, SuspensionStudy, suspension_at};
 use driveline::io::scenario::Scenario;
 use driveline::model::{Model, State};
 use driveline::solvers::linearize::{LinearModel, LinearizeOptions};
@@ -48,12 +46,32 @@ pub(crate) fn linear_model(
     let state = if rest {
         State::initial(&model)
     } else {
-        super::steady::solve(sc, &model)?.2
+        super::steady::direct(sc, &model)?.state
     };
     let lin = LinearizeOptions::default()
         .linearize(&model, &model.params(), &state)
         .map_err(|e| CliError::Solve(format!("{}: linearisation failed: {e}", sc.file)))?;
     Ok((model, state, lin))
+}
+
+/// The suspension modes of `model` (compiled from `sc`) about its steady state `state`,
+/// when it has a suspension on the paper's layout.
+pub(crate) fn suspension(
+    sc: &Scenario,
+    model: &Model,
+    state: &State,
+) -> Result<Option<SuspensionComparison>, CliError> {
+    suspension_at(
+        &sc.spec,
+        model,
+        &model.params(),
+        state,
+        &SuspensionStudy::default(),
+    )
+    .map_err(|source| CliError::Suspension {
+        file: sc.file.clone(),
+        source: Box::new(source),
+    })
 }
 
 /// Check a frequency option: finite and positive.
@@ -108,24 +126,8 @@ pub fn execute(a: &ModesArgs) -> Result<(), CliError> {
     let set = opts
         .modes(&lin)
         .map_err(|e| CliError::Solve(format!("{}: modes failed: {e}", sc.file)))?;
-    // the suspension side by side, when the scenario has the paper's layout
-    let suspension = match read_layout(&sc.spec, "case") {
-        Ok(layout) => {
-            let asm = assembly_inertia(&sc.spec, &model, &state, "case")
-                .map_err(|e| CliError::Solve(e.to_string()))?;
-            Some(
-                compare_solved(
-                    &sc.spec,
-                    &layout,
-                    &asm,
-                    Some((&model, &model.params(), &state)),
-                    &SuspensionStudy::default(),
-                )
-                .map_err(|e| CliError::Solve(format!("{}: suspension modes: {e}", sc.file)))?,
-            )
-        }
-        Err(_) => None,
-    };
+    // the suspension side by side, when the scenario has one on the paper's layout
+    let suspension = suspension(&sc, &model, &state)?;
     let wall = t0.elapsed().as_secs_f64();
     let mut files = Vec::new();
     if let Some(dir) = &a.out {

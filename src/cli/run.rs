@@ -4,8 +4,9 @@
 //! outputs, optionally writes the sampled outputs as CSV (atomically).
 
 use super::{CliError, print_json};
+use driveline::analyses::settle::with_end_time;
 use driveline::io::scenario::Scenario;
-use driveline::model::{ElementId, Model, State};
+use driveline::model::{ElementId, Model, Role, State};
 use serde_json::{Map, Value, json};
 use std::path::PathBuf;
 
@@ -36,7 +37,7 @@ fn final_state(model: &Model, state: &State) -> Value {
     }
     let mut elements = Map::new();
     for (i, e) in model.elements().iter().enumerate() {
-        if e.kind() == "body" {
+        if e.role() == Role::Body {
             continue;
         }
         let outs: Map<String, Value> = model
@@ -61,7 +62,7 @@ fn final_state(model: &Model, state: &State) -> Value {
 fn element_outputs(model: &Model, state: &State) -> Value {
     let mut all = Map::new();
     for (i, e) in model.elements().iter().enumerate() {
-        if e.kind() == "body" {
+        if e.role() == Role::Body {
             continue;
         }
         let outs = model.element_outputs(&model.params(), ElementId(i), state);
@@ -77,61 +78,47 @@ fn element_outputs(model: &Model, state: &State) -> Value {
     Value::Object(all)
 }
 
-/// With a fixed settle schedule, settle until `end - average_window` so that the run ends
-/// at `end` (a longer settle for a slow speed mode, without editing the file).
-fn shift_fixed_schedule(sc: &mut Scenario, end: f64) -> Result<(), CliError> {
-    let an = &mut sc.spec.analysis;
-    if an.settle_tolerance.is_some() || an.settle_window.is_none() {
-        return Ok(());
-    }
-    let average = an.average_window.unwrap_or(0.0);
-    if end <= average {
-        return Err(CliError::Output(format!(
-            "--end-time {end} s must exceed the averaging window of {average} s"
-        )));
-    }
-    an.settle_window = Some(end - average);
-    an.end_time = end;
-    Ok(())
-}
-
 /// Run `run`.
 pub fn execute(a: &RunArgs) -> Result<(), CliError> {
     let mut sc = Scenario::open(&a.scenario)?;
     let model = sc.compile()?;
     let end = a.end_time.unwrap_or(sc.spec.analysis.end_time);
     if !(end.is_finite() && end > 0.0) {
-        return Err(CliError::Output(format!(
-            "--end-time must be > 0, got {end}"
-        )));
+        return Err(CliError::Argument {
+            flag: "--end-time",
+            reason: format!("must be > 0, got {end}"),
+        });
     }
     if a.end_time.is_some() {
-        shift_fixed_schedule(&mut sc, end)?;
+        sc.spec.analysis =
+            with_end_time(&sc.spec.analysis, end).map_err(|e| CliError::Argument {
+                flag: "--end-time",
+                reason: e.to_string(),
+            })?;
     }
     let an = &sc.spec.analysis;
-    let out = super::transient::integrate(&sc, &model, end, a.json)?;
+    let out = super::transient::integrate(&sc, &model, a.json)?;
     let (rec, state, stats) = (&out.recorder, &out.state, out.stats);
     let wall = out.wall_s;
     let mut files = Vec::new();
     if let Some(dir) = &a.out {
         files = super::transient::write_histories(dir, &[(sc.spec.name.as_str(), rec)])?;
     }
-    let mut outputs = Map::new();
-    let mut averages = Map::new();
-    for (name, ch) in rec.names().iter().zip(&rec.values) {
-        outputs.insert(name.clone(), json!(ch.last().copied().unwrap_or(f64::NAN)));
-        if let Some(w) = an.average_window {
-            let vals: Vec<f64> = rec
-                .time
-                .iter()
-                .zip(ch)
-                .filter(|(t, _)| **t >= state.t - w - 1e-12)
-                .map(|(_, v)| *v)
-                .collect();
-            let mean = vals.iter().sum::<f64>() / vals.len().max(1) as f64;
-            averages.insert(name.clone(), json!(mean));
-        }
-    }
+    let outputs: Map<String, Value> = rec
+        .names()
+        .iter()
+        .zip(rec.last())
+        .map(|(n, v)| (n.clone(), json!(v)))
+        .collect();
+    let averages: Map<String, Value> = match an.average_window {
+        Some(w) => rec
+            .names()
+            .iter()
+            .zip(rec.mean_since(state.t - w))
+            .map(|(n, v)| (n.clone(), json!(v)))
+            .collect(),
+        None => Map::new(),
+    };
     let report = json!({
         "scenario": sc.spec.name,
         "file": sc.file,
@@ -139,7 +126,7 @@ pub fn execute(a: &RunArgs) -> Result<(), CliError> {
         "final_state": final_state(&model, state),
         "settled_at_s": out.settled_at,
         "fixed_schedule": out.fixed_schedule,
-        "speed_drift": out.speed_drift.as_ref().map(|(b, d)| json!({"body": b, "relative": d})),
+        "speed_drift": out.speed_drift,
         "element_outputs": element_outputs(&model, state),
         "steady_state": out.averaged,
         "outputs": outputs,
@@ -191,9 +178,10 @@ pub fn execute(a: &RunArgs) -> Result<(), CliError> {
                 an.average_window.unwrap_or(0.0)
             );
             print!("{}", avg.table());
-            if let Some((body, d)) = &out.speed_drift {
+            if let Some(d) = &out.speed_drift {
                 println!(
-                    "largest speed drift across the averaging window (second half vs first): {d:.2e} ({body})"
+                    "largest speed drift across the averaging window (second half vs first): {:.2e} ({})",
+                    d.relative, d.body
                 );
             }
         }

@@ -2,10 +2,9 @@
 //! rotating configuration) and its report.
 
 use super::{CliError, print_json};
-use driveline::analyses::report::SteadyStateReport;
+use driveline::analyses::report::{DirectSteadyState, SteadyStateReport, direct_steady_state};
 use driveline::io::scenario::Scenario;
-use driveline::model::{Model, State};
-use driveline::solvers::steady::{SteadyOptions, SteadyReport};
+use driveline::model::Model;
 use serde_json::json;
 
 /// Arguments of `steady`.
@@ -69,37 +68,19 @@ fn write_tables(
     Ok(files)
 }
 
-/// Direct steady state of a scenario and its compiled `model`: `(report, solver report,
-/// state, wall time s)`.
-pub fn solve(
-    sc: &Scenario,
-    model: &Model,
-) -> Result<(SteadyStateReport, SteadyReport, State, f64), CliError> {
-    let t0 = std::time::Instant::now();
-    let mut state = State::initial(&model);
-    let mut opts = SteadyOptions::default();
-    // <analysis steady_tolerance>: both convergence tests of the Newton iteration (the
-    // configuration correction, m or rad, and the relative speed correction)
-    if let Some(tol) = sc.spec.analysis.steady_tolerance {
-        opts.abs_tol = tol;
-        opts.speed_tol = tol;
-    }
-    let rep = opts
-        .solve(&model, &model.params(), &mut state)
-        .map_err(|e| CliError::Solve(format!("{}: steady state failed: {e}", sc.file)))?;
-    let wall = t0.elapsed().as_secs_f64();
-    Ok((
-        SteadyStateReport::measure(&model, &model.params(), &state, Some(&sc.spec)),
-        rep,
-        state,
-        wall,
-    ))
+/// The direct steady state of `model` (compiled from `sc`), its failure located in `sc`.
+pub(crate) fn direct(sc: &Scenario, model: &Model) -> Result<DirectSteadyState, CliError> {
+    direct_steady_state(&sc.spec, model).map_err(|source| CliError::Steady {
+        file: sc.file.clone(),
+        source: Box::new(source),
+    })
 }
 
 /// Run `steady`.
 pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
     let sc = Scenario::open(&a.scenario)?;
-    let (report, rep, _, wall) = solve(&sc, &sc.compile()?)?;
+    let direct = direct(&sc, &sc.compile()?)?;
+    let (report, rep, wall) = (&direct.report, &direct.solver, direct.wall_s);
     let doc = json!({
             "scenario": sc.spec.name,
             "file": sc.file,
@@ -115,7 +96,7 @@ pub fn execute(a: &SteadyArgs) -> Result<(), CliError> {
             "warnings": sc.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
     });
     let files = match &a.out {
-        Some(dir) => write_tables(dir, &sc.spec.name, &doc, &report)?,
+        Some(dir) => write_tables(dir, &sc.spec.name, &doc, report)?,
         None => Vec::new(),
     };
     if a.json {

@@ -1,17 +1,22 @@
 //! `driveline synthesize [SCENARIO] [--objective closed|coupled|full] [--max-evals N]
-//! [--json] [--out DIR]`: the suspension synthesis of seed 002 section 6 (see
-//! [`driveline::analyses::synthesis`]) on a resilient scenario (default: the embedded
-//! reference, with the embedded hard-mounted scenario as the load reference; for another
-//! scenario its case is fixed to ground for that). Prints the Table 3-like history and the
-//! active constraints; `--out` writes the optimal design as a ready-to-run scenario, the
-//! history as CSV and Fig. 12-like charts (frequencies, stiffnesses, positions vs
-//! iteration).
+//! [--body NAME] [--load BEARING[:z]]... [--json] [--out DIR]`: the suspension synthesis
+//! of seed 002 section 6 (see [`driveline::analyses::synthesis`]) on a resilient scenario
+//! (default: the embedded reference, with the embedded hard-mounted scenario as the load
+//! reference; for another scenario its suspended body is fixed to ground for that). The
+//! suspended body and the constrained bearing loads are the paper's
+//! ([`driveline::reference::gearbox::paper_synthesis_options`]) unless `--body` and
+//! `--load` say otherwise. Prints the Table 3-like history and the active constraints;
+//! `--out` writes the optimal design as a ready-to-run scenario, the history as CSV and
+//! Fig. 12-like charts (frequencies, stiffnesses, positions vs iteration).
 
 use super::{CliError, print_json};
 use driveline::analyses::suspension::DESIGN_VARIABLES;
-use driveline::analyses::synthesis::{Objective, Synthesis, SynthesisOptions, SynthesisResult};
+use driveline::analyses::synthesis::{
+    LoadConstraint, Objective, Synthesis, SynthesisOptions, SynthesisResult,
+};
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
+use driveline::reference::gearbox::paper_synthesis_options;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 
@@ -38,12 +43,34 @@ pub struct SynthesizeArgs {
     /// Largest number of full-model evaluations.
     #[arg(long, value_name = "N", default_value_t = 300)]
     pub max_evals: usize,
+    /// The suspended body (default: the paper's gearbox case).
+    #[arg(long, value_name = "NAME")]
+    pub body: Option<String>,
+    /// A bearing whose load stays within 85-115 % of the hard-mounted state: `NAME` for
+    /// its magnitude, `NAME:z` for its vertical reaction; repeat for several (default: the
+    /// paper's thrust bearing and bull-gear bearings).
+    #[arg(long = "load", value_name = "BEARING[:z]", value_parser = parse_load)]
+    pub loads: Vec<LoadConstraint>,
     /// Print one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
     /// Write the optimal scenario, `synthesis.csv` and the charts into this directory.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+}
+
+/// A `--load` value that is neither `NAME` nor `NAME:z`.
+#[derive(Debug, thiserror::Error)]
+#[error("expected BEARING or BEARING:z, got '{0}'")]
+pub struct LoadArgError(String);
+
+/// `NAME` (load magnitude) or `NAME:z` (vertical reaction).
+fn parse_load(s: &str) -> Result<LoadConstraint, LoadArgError> {
+    match s.split_once(':') {
+        None if !s.is_empty() => Ok(LoadConstraint::magnitude(s)),
+        Some((name, "z")) if !name.is_empty() => Ok(LoadConstraint::vertical(name)),
+        _ => Err(LoadArgError(s.into())),
+    }
 }
 
 fn write_outputs(dir: &Path, r: &SynthesisResult) -> Result<Vec<String>, CliError> {
@@ -146,6 +173,7 @@ fn write_outputs(dir: &Path, r: &SynthesisResult) -> Result<Vec<String>, CliErro
 pub fn execute(a: &SynthesizeArgs) -> Result<(), CliError> {
     let name = a.scenario.clone().unwrap_or_else(|| "resilient".into());
     let sc = Scenario::open(&name)?;
+    let paper = paper_synthesis_options();
     let opts = SynthesisOptions {
         objective: match a.objective {
             ObjectiveArg::Closed => Objective::ClosedForm,
@@ -153,7 +181,13 @@ pub fn execute(a: &SynthesizeArgs) -> Result<(), CliError> {
             ObjectiveArg::Full => Objective::Full,
         },
         max_evaluations: a.max_evals,
-        ..SynthesisOptions::default()
+        body: a.body.clone().or(paper.body.clone()),
+        loads: if a.loads.is_empty() {
+            paper.loads.clone()
+        } else {
+            a.loads.clone()
+        },
+        ..paper
     };
     let t0 = std::time::Instant::now();
     // the embedded reference: its own hard-mounted scenario is the load reference
@@ -163,10 +197,14 @@ pub fn execute(a: &SynthesizeArgs) -> Result<(), CliError> {
     } else {
         Synthesis::new(&sc.spec, opts)
     }
-    .map_err(|e| CliError::Solve(format!("{}: {e}", sc.file)))?;
-    let r = problem
-        .run()
-        .map_err(|e| CliError::Solve(format!("{}: {e}", sc.file)))?;
+    .map_err(|source| CliError::Synthesis {
+        file: sc.file.clone(),
+        source: Box::new(source),
+    })?;
+    let r = problem.run().map_err(|source| CliError::Synthesis {
+        file: sc.file.clone(),
+        source: Box::new(source),
+    })?;
     let wall = t0.elapsed().as_secs_f64();
     let files = match &a.out {
         Some(dir) => write_outputs(dir, &r)?,

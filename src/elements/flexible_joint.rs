@@ -271,6 +271,9 @@ impl Connector for CoordinateSupport {
     fn kind(&self) -> &'static str {
         "support"
     }
+    fn role(&self) -> crate::model::Role {
+        crate::model::Role::Bearing
+    }
     fn markers(&self) -> Vec<String> {
         Vec::new()
     }

@@ -454,6 +454,9 @@ impl Connector for GearMesh {
     fn kind(&self) -> &'static str {
         "gear_mesh"
     }
+    fn role(&self) -> crate::model::Role {
+        crate::model::Role::Mesh
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.pinion.clone(), self.gear.clone(), self.carrier.clone()]
     }

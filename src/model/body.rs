@@ -48,6 +48,9 @@ impl Element for BodyElement {
     fn kind(&self) -> &'static str {
         "body"
     }
+    fn role(&self) -> super::Role {
+        super::Role::Body
+    }
     fn connectivity(&self) -> Connectivity {
         Connectivity::markers(&[self.marker.as_str()])
     }

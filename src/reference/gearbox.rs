@@ -14,6 +14,9 @@
 //! fixed-interface modes.
 
 use crate::analyses::suspension::{REFERENCE_DAMPING_TIME, SuspensionDesign};
+use crate::analyses::synthesis::{
+    LoadConstraint, Synthesis, SynthesisError, SynthesisOptions, SynthesisResult,
+};
 use crate::error::Error;
 use crate::model::Model;
 use crate::reference::shaft_line;
@@ -537,4 +540,31 @@ impl ReferenceGearbox {
         ];
         s
     }
+}
+
+/// What the outputs of the reference scenarios are, for titles (`driveline compare`): the
+/// paper's Fig. 9 quantities and the bull-gear bearing loads.
+pub const OUTPUTS_TITLE: &str = "Fig. 9 quantities and GB1, GB2";
+
+/// The paper's synthesis problem (seed 002 section 6, Table 2): the case on its eight
+/// isolators, the thrust bearing's vertical reaction and the bull-gear bearings' load
+/// magnitudes within 85-115 % of the hard-mounted steady state.
+pub fn paper_synthesis_options() -> SynthesisOptions {
+    SynthesisOptions {
+        body: Some("case".into()),
+        loads: vec![
+            LoadConstraint::vertical("TB"),
+            LoadConstraint::magnitude("GB1"),
+            LoadConstraint::magnitude("GB2"),
+        ],
+        ..SynthesisOptions::default()
+    }
+}
+
+/// The synthesis of the embedded reference: the resilient scenario, with the hard-mounted
+/// one as the load reference, with `opts` (the paper's: [`paper_synthesis_options`]).
+pub fn synthesize_reference(opts: &SynthesisOptions) -> Result<SynthesisResult, SynthesisError> {
+    let res = ReferenceGearbox::resilient().spec();
+    let hard = ReferenceGearbox::hard().spec();
+    Synthesis::with_reference(&res, &hard, opts.clone())?.run()
 }

@@ -2,13 +2,14 @@
 //! step-size hint from the stiffest of them ("mesh M1_UR: stiffness 3.96e8 N m/rad on
 //! body 1RG_UR dof rx with h = 1e-3 s is under-resolved; try h <= 2.1e-5 s").
 
-use crate::model::{Coefficients, ElementId, ElementOutput, Model, State};
+use crate::model::{Coefficients, ElementId, ElementOutput, Model, Role, State};
 
 /// Indices of the elements (bodies excluded) whose equations include global unknown `u`.
 pub(crate) fn elements_on(model: &Model, u: usize) -> Vec<usize> {
     (0..model.elements().len())
         .filter(|&e| {
-            model.elements()[e].kind() != "body" && model.layout(ElementId(e)).global.contains(&u)
+            model.elements()[e].role() != Role::Body
+                && model.layout(ElementId(e)).global.contains(&u)
         })
         .collect()
 }
@@ -81,7 +82,7 @@ fn stiffest(
     for &u in unknowns.iter().filter(|&&u| u < model.n_dof()) {
         let m: f64 = (0..model.elements().len())
             .filter(|&e| {
-                model.elements()[e].kind() == "body"
+                model.elements()[e].role() == Role::Body
                     || model.layout(ElementId(e)).global.contains(&u)
             })
             .map(|e| local_diagonal(model, state, e, u, MASS))

@@ -181,6 +181,27 @@ impl Recorder {
             .map(|i| self.values[i].as_slice())
     }
 
+    /// The last sample of each channel (NaN before the first).
+    pub fn last(&self) -> Vec<f64> {
+        self.values
+            .iter()
+            .map(|h| h.last().copied().unwrap_or(f64::NAN))
+            .collect()
+    }
+
+    /// The mean of each channel over the samples at or after `t0` (s; 0 when there are
+    /// none).
+    pub fn mean_since(&self, t0: f64) -> Vec<f64> {
+        let first = self.time.partition_point(|t| *t < t0 - 1e-12);
+        self.values
+            .iter()
+            .map(|h| {
+                let w = &h[first.min(h.len())..];
+                w.iter().sum::<f64>() / w.len().max(1) as f64
+            })
+            .collect()
+    }
+
     /// Current sensor values at `state` with the parameters `params` (updates spin
     /// unwrapping).
     pub fn measure(&mut self, model: &Model, params: &Params, state: &State) -> Vec<f64> {

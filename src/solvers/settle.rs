@@ -227,6 +227,29 @@ impl Observer for SettleMonitor {
     }
 }
 
+/// Run the initialised integrator `ga` from `state` to `end`, or, with a `monitor`, until
+/// the monitor has the run settled and averaged. Every accepted step goes to the monitor
+/// first, then to `also` with whether the run counts as settled yet (a recorder, a
+/// progress bar, a sampler of reports ride along there). The one driver of every
+/// settle-then-average run.
+pub fn run_monitored(
+    ga: &mut GeneralizedAlpha<'_>,
+    state: &mut State,
+    end: f64,
+    mut monitor: Option<&mut SettleMonitor>,
+    also: &mut dyn FnMut(&Model, &Params, &State, bool),
+) -> Result<TransientStats, SolveError> {
+    let mut observer = |m: &Model, p: &Params, s: &State| {
+        let go_on = monitor.as_mut().is_none_or(|mon| mon.observe(m, p, s));
+        let settled = monitor
+            .as_ref()
+            .is_some_and(|mon| mon.settled_at().is_some());
+        also(m, p, s, settled);
+        go_on
+    };
+    ga.run(state, end, &mut observer)
+}
+
 /// Integrate until settled, average, and return the averaged channels.
 pub fn run_to_steady_state(
     model: &Model,
@@ -240,7 +263,13 @@ pub fn run_to_steady_state(
         .map_err(|e| SolveError::InvalidOptions(e.to_string()))?;
     let mut ga = GeneralizedAlpha::new(model, params, transient)?;
     ga.initialize(state)?;
-    let stats = ga.run(state, settle.max_time, &mut mon)?;
+    let stats = run_monitored(
+        &mut ga,
+        state,
+        settle.max_time,
+        Some(&mut mon),
+        &mut |_, _, _, _| {},
+    )?;
     let t_end = state.t;
     let steps = stats.steps;
     mon.result(stats).ok_or_else(|| {
