@@ -4,7 +4,10 @@
 pub mod alignment;
 pub mod chain_sweep;
 pub mod chock;
+pub mod compare;
 pub mod report;
+pub mod roles;
+pub mod settle;
 pub mod signals;
 pub mod study;
 pub mod suspension;
