@@ -17,10 +17,10 @@
      Drive shaft D1 85 mm (X 0-0.030), D2 75 mm (0.030-0.122), D3 60 mm (0.122-0.167).
      Stern shaft S1 45 mm (0.187-0.227), S2 65 mm (0.227-0.374), S3 50 mm (0.374-0.404),
      S4 40 mm (0.404-0.434).
-     Bearings (the UUV shaft paper Table 1, deep groove, C0 clearance at mid ISO 5753-1 group N):
+     Bearings (the UUV shaft paper, Table 1, deep groove, C0 clearance at mid ISO 5753-1 group N):
      #1 at X = 0.015 (drive), #2 at 0.132 (drive), #3 at 0.222 (stern), #4 at 0.389 (stern);
      outer rings fixed to the rigid shell (ground).
-     Flexible coupling: elastomeric 6-DOF spring (the UUV shaft paper eq. 4-6) between the hub nodes
+     Flexible coupling: elastomeric 6-DOF spring (the UUV shaft paper, eq. 4-6) between the hub nodes
      X = 0.167 and 0.187, torsion 300 N m/deg (the first column of Table 2), radial 1e6 N/m,
      axial 2e5 N/m, bending 2e3 N m/rad (assumed), no damping, no inertia of its own.
      Speed boundary condition at bearing #1 (paper): a prescribed speed on journal1; for

@@ -1,5 +1,5 @@
 //! Couplings in shaft alignment: the gear coupling's moment release and the cusp of
-//! the couplings paper Figs. 25-26 against the statically determinate halves of a symmetric line, the
+//! the couplings paper, Figs. 25-26 against the statically determinate halves of a symmetric line, the
 //! lumped bending spring between release and flange, Mancuso's moments solved iteratively,
 //! the flange equivalent and the fluid coupling's separation; offset optimisation with an
 //! achievable target and with an active bound.

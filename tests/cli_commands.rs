@@ -369,7 +369,7 @@ fn compare_runs_end_to_end_with_every_documented_key() {
         assert!(((w - w_eq) / w_eq).abs() < 1e-6, "{w} vs {w_eq}");
     }
     assert!(v["timing"]["wall_s"].is_f64() && v["timing"]["steps"].as_u64().unwrap() > 0);
-    // the resilient mounts raise GB1 but stay inside the paper's 85-115 % (the reduction-gear paper s. 6)
+    // the resilient mounts raise GB1 but stay inside the paper's 85-115 % (the reduction-gear paper, s. 6)
     let gb1 = |side: &str| {
         v[side]["steady_state"]["bearings"]
             .as_array()

@@ -1,5 +1,5 @@
 //! Couplings against closed forms: static stiffness of the flexible coupling, its torsional
-//! mode between two spinning disks, Mancuso's moments (the couplings paper Fig. 24), backlash, axial
+//! mode between two spinning disks, Mancuso's moments (the couplings paper, Fig. 24), backlash, axial
 //! friction lock-up and sliding, the disc coupling's nonlinear axial curve, the diaphragm
 //! plate formulas (limits and energy vs equilibrium) and speed table, the fluid coupling's
 //! damped torsional mode and absent bending transfer, equivalent linearisation, and the

@@ -83,7 +83,7 @@ impl Johnson {
 }
 
 fn table1_geometry(n: usize) -> (f64, f64, f64, f64) {
-    // (dm, D, r_i, r_o) in m, the UUV shaft paper Table 1, typed again here
+    // (dm, D, r_i, r_o) in m, the UUV shaft paper, Table 1, typed again here
     match n {
         1 => (102.500e-3, 10.319e-3, 5.260e-3, 5.370e-3),
         2 => (69.014e-3, 5.820e-3, 3.026e-3, 3.085e-3),

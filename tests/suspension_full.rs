@@ -1,4 +1,4 @@
-//! The suspended gearbox in the full model and the suspension synthesis (the reduction-gear paper section
+//! The suspended gearbox in the full model and the suspension synthesis (the reduction-gear paper, section
 //! 6): full-model suspension modes against the coupled 6x6 and the closed form, the
 //! mount layout read back from a scenario, and a short synthesis whose optimum is re-run
 //! from the written scenario file.

@@ -1,4 +1,4 @@
-//! Resilient suspension (the reduction-gear paper section 6): Table 3, eq. 1 vs the assembled 6x6, the
+//! Resilient suspension (the reduction-gear paper, section 6): Table 3, eq. 1 vs the assembled 6x6, the
 //! decoupled limit, a single isolator in closed form, modes and damped modes.
 
 use driveline::analyses::suspension::{

@@ -99,7 +99,7 @@ fn resonance_speed_rises_with_coupling_stiffness() {
             .fold((0, 0.0), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
         let rpm = r.spec.speeds_rpm[imax];
         eprintln!("k = {k} N m/deg: 1x maximum at {rpm} rpm");
-        assert!(rpm >= prev, "the UUV shaft paper conclusion 4");
+        assert!(rpm >= prev, "the UUV shaft paper, conclusion 4");
         prev = rpm;
     }
     assert!(r.heat_map(3).is_none());

@@ -1,5 +1,5 @@
 //! `driveline align SCENARIO [--line NAME] [--hot] [--json] [--out DIR]`: shaft alignment
-//! of a scenario's beam line (seed 000, "Shafting system calculations"): bearing reactions
+//! of a scenario's beam line (the couplings paper, "Shafting system calculations"): bearing reactions
 //! under self-weight, the reaction influence-coefficient matrix, and the deflection, slope,
 //! moment and shear lines, solved exactly by transfer matrices at 0 Hz
 //! ([`driveline::analyses::alignment`]).

@@ -1,5 +1,5 @@
 //! `driveline compare [A B]`: two scenarios side by side (default: the reference gearbox
-//! hard-mounted and on resilient mounts, seed 002), by the direct steady state and by time
+//! hard-mounted and on resilient mounts, the reduction-gear paper), by the direct steady state and by time
 //! integration (settle, then average, as the paper), with differences: the rows of
 //! [`driveline::analyses::compare`] (first the outputs scenario A declares: for the
 //! reference the paper's Fig. 9 quantities and the bull-gear bearing loads), coupling-joint
@@ -71,7 +71,7 @@ fn table(title: &str, names: (&str, &str), rows: &[Row]) -> String {
     s
 }
 
-/// The misalignment of every coupling joint against its allowed range (seed 002 Table
+/// The misalignment of every coupling joint against its allowed range (the reduction-gear paper, Table
 /// 2), with pass/fail in both scenarios.
 fn limits_text(names: (&str, &str), limits: &[CouplingLimits]) -> String {
     let mut s = String::new();
@@ -237,7 +237,9 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
             &direct.rows
         )
     );
-    println!("\ncoupling-joint misalignment against the allowed range (seed 002 Table 2):");
+    println!(
+        "\ncoupling-joint misalignment against the allowed range (the reduction-gear paper, Table 2):"
+    );
     print!(
         "{}",
         limits_text(names, &coupling_limits(&sa.sc.spec, &da.report, &db.report))
@@ -253,7 +255,7 @@ pub fn execute(a: &CompareArgs) -> Result<(), CliError> {
     }
     for sus in [&sa.suspension, &sb.suspension].into_iter().flatten() {
         println!(
-            "\nsuspended gearbox modes (seed 002 s. 6; closed form eq. 1, coupled 6x6, full model):"
+            "\nsuspended gearbox modes (the reduction-gear paper, s. 6; closed form eq. 1, coupled 6x6, full model):"
         );
         print!("{}", sus.table());
         println!(

@@ -45,7 +45,7 @@ Commands:
   driveline tmm | align | sweep SCENARIO ...   transfer-matrix modes, shaft alignment,
                                                coupling stiffness x speed sweep (--shard, --merge)
   driveline modes|campbell|frf|synthesize ...  modes, Campbell diagram, frequency response,
-                                               suspension synthesis (seed 002 s. 6)
+                                               suspension synthesis (the reduction-gear paper, s. 6)
 
 SCENARIO is a file path or a built-in scenario name.";
 
@@ -69,7 +69,7 @@ pub enum Command {
     Steady(steady::SteadyArgs),
     /// Two scenarios side by side (default: the reference hard-mounted vs resilient).
     Compare(compare::CompareArgs),
-    /// Transfer-matrix free vibration of the scenario's shaft line (seed 000).
+    /// Transfer-matrix free vibration of the scenario's shaft line (the couplings paper).
     Tmm(tmm::TmmArgs),
     /// Shaft alignment of a beam line: reactions, influence coefficients, lines.
     Align(align::AlignArgs),
@@ -81,7 +81,7 @@ pub enum Command {
     Campbell(campbell::CampbellArgs),
     /// Frequency response to a harmonic force or torque.
     Frf(frf::FrfArgs),
-    /// Suspension synthesis (seed 002 section 6), Table 3-like history.
+    /// Suspension synthesis (the reduction-gear paper, section 6), Table 3-like history.
     Synthesize(synthesize::SynthesizeArgs),
 }
 

@@ -2,7 +2,7 @@
 //! a scenario linearised about its direct steady state (see [`driveline::solvers::modal`]),
 //! each with its frequency, damping, motion class and where its energy lives; for a
 //! scenario with a case on the paper's eight isolators also the suspension modes beside
-//! the closed form and the coupled 6x6 (seed 002 section 6).
+//! the closed form and the coupled 6x6 (the reduction-gear paper, section 6).
 
 use super::{CliError, print_json};
 use driveline::analyses::suspension_full::{SuspensionComparison, SuspensionStudy, suspension_at};

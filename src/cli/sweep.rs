@@ -250,7 +250,7 @@ fn write_out(dir: &Path, doc: &SweepDoc) -> Result<(), CliError> {
     }
     let d = &doc.sweep;
     let pl = |e: driveline::io::plot::PlotError| CliError::Output(e.to_string());
-    // natural frequencies against the parameter (seed 001 Table 2 trend)
+    // natural frequencies against the parameter (the UUV shaft paper, Table 2 trend)
     let mut per_value: Vec<&SweepPoint> = Vec::new();
     for p in &doc.points {
         if per_value.last().is_none_or(|q| q.value != p.value) {
@@ -269,7 +269,7 @@ fn write_out(dir: &Path, doc: &SweepDoc) -> Result<(), CliError> {
         ));
     }
     chart.write(&dir.join("frequencies")).map_err(pl)?;
-    // twist amplitude against speed, one line per value and order (seed 001 Figs. 9-11)
+    // twist amplitude against speed, one line per value and order (the UUV shaft paper, Figs. 9-11)
     if !d.speeds_rpm.is_empty() {
         for &n in &d.orders {
             let mut chart = Chart::new(

@@ -1,6 +1,6 @@
 //! `driveline synthesize [SCENARIO] [--objective closed|coupled|full] [--max-evals N]
 //! [--body NAME] [--load BEARING[:z]]... [--json] [--out DIR]`: the suspension synthesis
-//! of seed 002 section 6 (see [`driveline::analyses::synthesis`]) on a resilient scenario
+//! of the reduction-gear paper, section 6 (see [`driveline::analyses::synthesis`]) on a resilient scenario
 //! (default: the embedded reference, with the embedded hard-mounted scenario as the load
 //! reference; for another scenario its suspended body is fixed to ground for that). The
 //! suspended body and the constrained bearing loads are the paper's
@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 /// The objective on the command line.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ObjectiveArg {
-    /// Seed 002 eq. 1 (uncoupled closed form).
+    /// The reduction-gear paper eq. 1 (uncoupled closed form).
     Closed,
     /// Coupled 6x6 rigid-body modes.
     #[default]

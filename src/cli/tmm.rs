@@ -1,6 +1,6 @@
 //! `driveline tmm SCENARIO [--line NAME] [--motion torsional|bending] [--modes N] [--json]
 //! [--out DIR]`: free vibration of a scenario's shaft line by the transfer-matrix method
-//! (seed 000, Figs. 15-20), with the root search checked against an FE Sturm count.
+//! (the couplings paper, Figs. 15-20), with the root search checked against an FE Sturm count.
 //!
 //! Which chain: by default the scenario's torsional chain
 //! ([`from_spec::torsional_chain`]: bodies as lumped inertias, quill shafts, torsional

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- a library entry beyond the UUV shaft paper Table 1 -->
+<!-- a library entry beyond the UUV shaft paper, Table 1 -->
 <robot name="bad">
   <link name="drive">
     <inertial>
