@@ -1,226 +1,136 @@
-//! Typed errors. Every variant names the item (body, marker, element) responsible, so a
-//! scenario loader can point at the file and line that defined it.
+//! Typed errors. Every layer defines its own error types next to the code that returns
+//! them (every variant names the item, index or value responsible, so a scenario loader
+//! can point at the file and line that defined it); [`Error`] wraps each of them once, so
+//! that `?` turns any of them into `driveline::Error`:
+//!
+//! | layer | error types |
+//! | --- | --- |
+//! | `math` | [`TableError`], [`SparseError`], [`LuFailure`], [`EigenError`] |
+//! | `fe` | [`FeError`] |
+//! | `model` | [`CompileError`], [`ParamError`] |
+//! | `elements` | [`IsoGearError`], [`BearingError`] |
+//! | `spec` | [`SpecError`], [`GeometryError`] |
+//! | `solvers` | [`SolveError`], [`LinearError`], [`SensorError`] |
+//! | `analyses` | [`TmmError`], [`SpecChainError`], [`AlignmentError`], [`SignalError`], [`SuspensionError`], [`SuspensionFullError`], [`SynthesisError`], [`TorsionalError`], [`SweepError`] |
+//! | `io` | [`ScenarioError`], [`PlotError`] |
+//!
+//! ```
+//! use driveline::fe::{Material, Section};
+//! use driveline::math::table::Table;
+//! // a table (math) and a section (fe) in one function returning the crate's error
+//! fn stiffness_curve(d: f64) -> Result<Table, driveline::Error> {
+//!     let section = Section::solid_circle(d)?; // FeError -> Error
+//!     let ea = Material::steel().e() * section.area();
+//!     Ok(Table::new(vec![0.0, 1e-3], vec![0.0, ea * 1e-3])?) // TableError -> Error
+//! }
+//! assert!(stiffness_curve(0.1).is_ok());
+//! assert!(matches!(stiffness_curve(-1.0), Err(driveline::Error::Fe(_))));
+//! ```
 
-/// Anything the library returns as an error.
+pub use crate::analyses::alignment::AlignmentError;
+pub use crate::analyses::signals::SignalError;
+pub use crate::analyses::suspension::SuspensionError;
+pub use crate::analyses::suspension_full::SuspensionFullError;
+pub use crate::analyses::sweep::SweepError;
+pub use crate::analyses::synthesis::SynthesisError;
+pub use crate::analyses::tmm::TmmError;
+pub use crate::analyses::tmm::from_spec::SpecChainError;
+pub use crate::analyses::torsional::TorsionalError;
+pub use crate::elements::bearing::hertz_ball::BearingError;
+pub use crate::elements::iso6336::IsoGearError;
+pub use crate::fe::FeError;
+pub use crate::io::plot::PlotError;
+pub use crate::io::scenario::ScenarioError;
+pub use crate::math::eigen::EigenError;
+pub use crate::math::sparse::{LuFailure, SparseError};
+pub use crate::math::table::TableError;
+pub use crate::model::ParamError;
+pub use crate::model::error::CompileError;
+pub use crate::solvers::error::{Contributor, SolveError};
+pub use crate::solvers::linearize::LinearError;
+pub use crate::solvers::sensors::SensorError;
+pub use crate::spec::SpecError;
+pub use crate::spec::mass_properties::GeometryError;
+
+/// Anything the library returns as an error: one variant per layer's error type, each
+/// converted by `?` (`From`) and displayed as the wrapped error.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The model description is invalid.
+    /// A table of points is invalid (math).
+    #[error(transparent)]
+    Table(#[from] TableError),
+    /// A sparse operation failed (math).
+    #[error(transparent)]
+    Sparse(#[from] SparseError),
+    /// A sparse LU factorisation failed (math).
+    #[error(transparent)]
+    Lu(#[from] LuFailure),
+    /// An eigenproblem could not be solved (math).
+    #[error(transparent)]
+    Eigen(#[from] EigenError),
+    /// A finite-element model or analysis failed (fe).
+    #[error(transparent)]
+    Fe(#[from] FeError),
+    /// The model description is invalid (model).
     #[error(transparent)]
     Compile(#[from] CompileError),
-    /// A solver failed.
+    /// A parameter cannot be found or set (model).
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// ISO 6336 gear data are invalid (elements).
+    #[error(transparent)]
+    IsoGear(#[from] IsoGearError),
+    /// Ball-bearing data are invalid (elements).
+    #[error(transparent)]
+    Bearing(#[from] BearingError),
+    /// A model description (scenario data) is invalid (spec).
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+    /// Link geometry has no mass properties (spec).
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// A solver failed (solvers).
     #[error(transparent)]
     Solve(#[from] SolveError),
-    /// A model description (scenario data) is invalid.
+    /// A linear analysis (linearisation, modes, Campbell, frequency response) failed
+    /// (solvers).
     #[error(transparent)]
-    Spec(#[from] crate::spec::SpecError),
-    /// A parameter cannot be found or set.
+    Linear(#[from] LinearError),
+    /// A sensor cannot be resolved in the model (solvers).
     #[error(transparent)]
-    Param(#[from] crate::model::ParamError),
-}
-
-/// A model that cannot be compiled.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum CompileError {
-    /// Two items of the same kind share a name.
-    #[error("duplicate {kind} name '{name}'")]
-    DuplicateName {
-        /// "body", "marker" or "element".
-        kind: &'static str,
-        /// The name.
-        name: String,
-    },
-    /// A marker refers to a body that does not exist.
-    #[error("marker '{marker}' is on body '{body}', which does not exist")]
-    UnknownBody {
-        /// Marker.
-        marker: String,
-        /// Missing body.
-        body: String,
-    },
-    /// An element refers to a marker that does not exist.
-    #[error("element '{element}' refers to marker '{marker}', which does not exist")]
-    UnknownMarker {
-        /// Element.
-        element: String,
-        /// Missing marker.
-        marker: String,
-    },
-    /// An element refers to a node that does not exist or to coordinates out of range.
-    #[error("element '{element}' refers to node '{node}': {reason}")]
-    BadNodeReference {
-        /// Element.
-        element: String,
-        /// Node.
-        node: String,
-        /// What is wrong.
-        reason: String,
-    },
-    /// A body's mass is zero, negative or not finite.
-    #[error("body '{body}': mass must be positive and finite, got {mass} kg")]
-    NonPositiveMass {
-        /// Body.
-        body: String,
-        /// Mass given.
-        mass: f64,
-    },
-    /// A body's inertia tensor is not physical.
-    #[error("body '{body}': inertia tensor {reason}")]
-    InvalidInertia {
-        /// Body.
-        body: String,
-        /// What is wrong.
-        reason: String,
-    },
-    /// A value that must be finite is NaN or infinite.
-    #[error("{item}: {field} is not finite")]
-    NotFinite {
-        /// Item name.
-        item: String,
-        /// Which value.
-        field: String,
-    },
-    /// An element's parameters are invalid.
-    #[error("{kind} '{element}': {reason}")]
-    InvalidElement {
-        /// Element.
-        element: String,
-        /// Element kind.
-        kind: &'static str,
-        /// What is wrong.
-        reason: String,
-    },
-    /// A constraint is not satisfied in the initial configuration.
-    #[error(
-        "{kind} '{element}' is not assembled in the initial configuration: residual {residual:.3e} (m or rad) in equation {equation}"
-    )]
-    NotAssembled {
-        /// Element.
-        element: String,
-        /// Element kind.
-        kind: &'static str,
-        /// Largest residual.
-        residual: f64,
-        /// Equation index.
-        equation: usize,
-    },
-    /// The model has nothing to solve for.
-    #[error("the model has no degrees of freedom")]
-    Empty,
-    /// The symbolic factorisation of the system failed.
-    #[error("sparse factorisation of the model's system failed: {0}")]
-    Factorisation(String),
-}
-
-impl CompileError {
-    /// The name of the item the error is about, if any.
-    pub fn item(&self) -> Option<&str> {
-        match self {
-            CompileError::DuplicateName { name, .. } => Some(name),
-            CompileError::UnknownBody { marker, .. } => Some(marker),
-            CompileError::UnknownMarker { element, .. }
-            | CompileError::BadNodeReference { element, .. }
-            | CompileError::InvalidElement { element, .. }
-            | CompileError::NotAssembled { element, .. } => Some(element),
-            CompileError::NonPositiveMass { body, .. }
-            | CompileError::InvalidInertia { body, .. } => Some(body),
-            CompileError::NotFinite { item, .. } => Some(item),
-            CompileError::Empty | CompileError::Factorisation(_) => None,
-        }
-    }
-}
-
-/// One contributor to a residual, for diagnostics.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Contributor {
-    /// Body, node or element name and the equation, e.g. `"body HSP_R dof ry"`.
-    pub equation: String,
-    /// Scaled residual or increment magnitude.
-    pub value: f64,
-}
-
-impl std::fmt::Display for Contributor {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} ({:.3e})", self.equation, self.value)
-    }
-}
-
-fn list(c: &[Contributor]) -> String {
-    c.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// A solver failure, with the time, iteration, residual and the equations responsible.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum SolveError {
-    /// Newton did not converge.
-    #[error("Newton did not converge at t = {t:.6} s after {iterations} iterations (scaled residual {residual:.3e}); largest: {}; hint: {hint}", list(.worst))]
-    NewtonDiverged {
-        /// Time (s).
-        t: f64,
-        /// Iterations done.
-        iterations: usize,
-        /// Final scaled residual norm.
-        residual: f64,
-        /// Equations with the largest scaled residuals.
-        worst: Vec<Contributor>,
-        /// What to try.
-        hint: String,
-    },
-    /// The iteration matrix is singular.
-    #[error("singular system at t = {t:.6} s (iteration {iteration}): {equation}; hint: {hint}")]
-    Singular {
-        /// Time (s).
-        t: f64,
-        /// Newton iteration.
-        iteration: usize,
-        /// The equation or unknown where elimination failed.
-        equation: String,
-        /// What to try.
-        hint: String,
-    },
-    /// A residual or state became NaN or infinite.
-    #[error("non-finite value at t = {t:.6} s (iteration {iteration}) in {equation}; hint: {hint}")]
-    NotFinite {
-        /// Time (s).
-        t: f64,
-        /// Newton iteration.
-        iteration: usize,
-        /// Where: the element whose force or constraint residual is NaN or infinite.
-        equation: String,
-        /// What to check.
-        hint: String,
-    },
-    /// The adaptive step size fell below its minimum.
-    #[error("step size {h:.3e} s fell below the minimum {h_min:.3e} s at t = {t:.6} s after {iterations} Newton iterations in the last try (scaled error {residual:.3e}); largest: {}; hint: {hint}", list(.worst))]
-    StepSizeUnderflow {
-        /// Time (s).
-        t: f64,
-        /// Last step size tried.
-        h: f64,
-        /// Minimum allowed.
-        h_min: f64,
-        /// Newton iterations of the last try.
-        iterations: usize,
-        /// Scaled residual (Newton failure) or local error estimate (rejection) of the
-        /// last try.
-        residual: f64,
-        /// Equations with the largest error estimates.
-        worst: Vec<Contributor>,
-        /// What to try.
-        hint: String,
-    },
-    /// Invalid solver options.
-    #[error("invalid solver options: {0}")]
-    InvalidOptions(String),
-    /// A steady state could not be determined.
-    #[error("steady state not found: {reason}")]
-    SteadyStateNotFound {
-        /// Why.
-        reason: String,
-    },
+    Sensor(#[from] SensorError),
+    /// A transfer-matrix analysis failed (analyses).
+    #[error(transparent)]
+    Tmm(#[from] TmmError),
+    /// A scenario has no transfer-matrix chain (analyses).
+    #[error(transparent)]
+    SpecChain(#[from] SpecChainError),
+    /// A shaft-alignment analysis failed (analyses).
+    #[error(transparent)]
+    Alignment(#[from] AlignmentError),
+    /// A signal metric cannot be computed (analyses).
+    #[error(transparent)]
+    Signal(#[from] SignalError),
+    /// A suspension analysis failed (analyses).
+    #[error(transparent)]
+    Suspension(#[from] SuspensionError),
+    /// A full-model suspension analysis failed (analyses).
+    #[error(transparent)]
+    SuspensionFull(#[from] SuspensionFullError),
+    /// The suspension synthesis failed (analyses).
+    #[error(transparent)]
+    Synthesis(#[from] SynthesisError),
+    /// A torsional study failed (analyses).
+    #[error(transparent)]
+    Torsional(#[from] TorsionalError),
+    /// A sweep failed (analyses).
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    /// A scenario cannot be read or written (io).
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A plot cannot be written (io).
+    #[error(transparent)]
+    Plot(#[from] PlotError),
 }

@@ -19,8 +19,8 @@ use super::eigen::{self, EigenOptions};
 use super::error::{FeError, FeResult};
 use super::model::NodeRef;
 use super::reduced::{Basis, InterfaceNode, ReducedModel};
-use super::sparse;
 use super::system::FeSystem;
+use crate::math::sparse::{self, Ldlt};
 use faer::Mat;
 
 /// How fixed-interface modes are selected.
@@ -215,9 +215,9 @@ pub fn reduce(
     };
     let kfac = if ni > 0 {
         Some(
-            sparse::factor_spd(kii.as_ref()).map_err(|(j, msg)| match j {
+            Ldlt::positive_definite(kii.as_ref()).map_err(|e| match e.pivot_index() {
                 Some(j) => singular(j),
-                None => FeError::LinearAlgebra(msg),
+                None => e.into(),
             })?,
         )
     } else {

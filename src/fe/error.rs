@@ -72,9 +72,12 @@ pub enum FeError {
         /// Local DOF 0..5 of that DOF.
         local: usize,
     },
-    /// A (dense, reduced) matrix that must be positive definite is not.
-    #[error("singular: {0}")]
-    Singular(String),
+    /// The reduced stiffness of the free coordinates is not positive definite: a rigid-body
+    /// mode is left free by the reduced model's supports.
+    #[error(
+        "singular: reduced stiffness of the free coordinates is not positive definite (a rigid-body mode is left free)"
+    )]
+    ReducedMechanism,
     /// The mass matrix is singular or has no positive part (the whirl solver needs M^-1,
     /// the eigen solvers some mass).
     #[error("mass matrix of the free DOFs is not positive definite (a DOF without mass?)")]
@@ -90,10 +93,13 @@ pub enum FeError {
     /// A DOF is requested in two incompatible roles (e.g. an interface DOF that is also fixed).
     #[error("DOF conflict: {0}")]
     DofConflict(String),
-    /// The partial eigensolver did not converge.
-    #[error("eigensolver did not converge: {0}")]
-    NotConverged(String),
-    /// Dense or sparse factorisation failed for a reason other than singularity.
+    /// An eigensolver failed ([`crate::math::eigen`]).
+    #[error(transparent)]
+    Eigen(#[from] crate::math::EigenError),
+    /// A sparse operation (assembly, sub-matrix, LDL^T) failed ([`crate::math::sparse`]).
+    #[error("linear algebra: {0}")]
+    Sparse(#[from] crate::math::SparseError),
+    /// A matrix read from a file could not be built (the Matrix Market exchange).
     #[error("linear algebra: {0}")]
     LinearAlgebra(String),
     /// The operation needs data the model does not have (e.g. section forces of an

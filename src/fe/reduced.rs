@@ -238,9 +238,9 @@ impl ReducedModel {
             self.stiffness[(keep[i], keep[j])]
         });
         let f = Mat::from_fn(keep.len(), 1, |i, _| load[keep[i]]);
-        let llt = k.llt(faer::Side::Lower).map_err(|_| {
-            FeError::Singular("reduced stiffness of the free coordinates is not positive definite (a rigid-body mode is left free)".into())
-        })?;
+        let llt = k
+            .llt(faer::Side::Lower)
+            .map_err(|_| FeError::ReducedMechanism)?;
         let x = faer::linalg::solvers::Solve::solve(&llt, f.as_ref());
         let mut q = vec![0.0; self.n()];
         for (i, &g) in keep.iter().enumerate() {

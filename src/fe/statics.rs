@@ -2,8 +2,8 @@
 //! reactions at the fixed DOFs.
 
 use super::error::{FeError, FeResult};
-use super::sparse::{self, Ldlt};
 use super::system::FeSystem;
+use crate::math::sparse::{self, Ldlt};
 use faer::Mat;
 
 /// Result of a static solve.
@@ -85,7 +85,7 @@ pub(crate) fn factor_or_mechanism(
     k: &sparse::Sparse,
     keep: &[usize],
 ) -> FeResult<Ldlt> {
-    sparse::factor_spd(k.as_ref()).map_err(|(j, msg)| match j {
+    Ldlt::positive_definite(k.as_ref()).map_err(|e| match e.pivot_index() {
         Some(j) => {
             let d = system.dofs()[keep[j]];
             FeError::Mechanism {
@@ -94,6 +94,6 @@ pub(crate) fn factor_or_mechanism(
                 local: d.dof as usize,
             }
         }
-        None => FeError::LinearAlgebra(msg),
+        None => e.into(),
     })
 }

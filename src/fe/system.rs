@@ -8,7 +8,7 @@ use super::beam::Mat12;
 use super::error::{FeError, FeResult};
 use super::model::{DofMask, NodeRef};
 use super::section::Section;
-use super::sparse::{self, Sparse};
+use crate::math::sparse::{self, Sparse, SparseError};
 use nalgebra::Matrix3;
 
 /// One DOF: node index (into [`FeSystem::nodes`]) and local DOF 0..5
@@ -69,7 +69,7 @@ impl Triplets {
     }
     pub fn build(self) -> FeResult<Sparse> {
         Sparse::try_new_from_triplets(self.n, self.n, &self.t)
-            .map_err(|e| FeError::LinearAlgebra(format!("sparse assembly: {e:?}")))
+            .map_err(|e| SparseError::creation("sparse assembly", e).into())
     }
 }
 

@@ -12,8 +12,9 @@
 
 use super::error::{FeError, FeResult};
 use super::reduced::ReducedModel;
-use super::sparse;
 use super::system::FeSystem;
+use crate::math::EigenError;
+use crate::math::sparse;
 use faer::Mat;
 
 /// Whirl sense of a mode.
@@ -75,9 +76,9 @@ pub fn whirl_dense(
         (false, true) => -minv_k[(i - n, j)],
         (false, false) => -minv_d[(i - n, j - n)],
     });
-    let e = a
-        .eigen()
-        .map_err(|e| FeError::LinearAlgebra(format!("state-space eigen: {e:?}")))?;
+    let e = a.eigen().map_err(|_| EigenError::NoConvergence {
+        problem: "state-space eigen",
+    })?;
     let (s, u) = (e.S(), e.U());
     let mut out = Vec::new();
     for i in 0..2 * n {

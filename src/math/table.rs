@@ -3,6 +3,38 @@
 
 use crate::math::Real;
 
+/// Why points do not make a [`Table`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TableError {
+    /// `x` and `y` differ in length.
+    #[error("table has {x} x values but {y} y values")]
+    LengthMismatch {
+        /// Number of x values.
+        x: usize,
+        /// Number of y values.
+        y: usize,
+    },
+    /// Fewer than two points.
+    #[error("a table needs at least two points")]
+    TooFewPoints {
+        /// Number of points given.
+        points: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("table has a non-finite value")]
+    NotFinite {
+        /// Index of the first point with a non-finite x or y.
+        index: usize,
+    },
+    /// The x values do not increase strictly.
+    #[error("table x values must be strictly increasing")]
+    NotIncreasing {
+        /// Index of the first x value not above its predecessor.
+        index: usize,
+    },
+}
+
 /// A piecewise-linear function through sorted points, extrapolated linearly.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Table {
@@ -13,22 +45,25 @@ pub struct Table {
 impl Table {
     /// A table through `(x, y)` points; `x` strictly increasing, at least two points, all
     /// finite.
-    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, String> {
+    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, TableError> {
         if x.len() != y.len() {
-            return Err(format!(
-                "table has {} x values but {} y values",
-                x.len(),
-                y.len()
-            ));
+            return Err(TableError::LengthMismatch {
+                x: x.len(),
+                y: y.len(),
+            });
         }
         if x.len() < 2 {
-            return Err("a table needs at least two points".into());
+            return Err(TableError::TooFewPoints { points: x.len() });
         }
-        if x.iter().chain(y.iter()).any(|v| !v.is_finite()) {
-            return Err("table has a non-finite value".into());
+        if let Some(index) = x
+            .iter()
+            .zip(&y)
+            .position(|(a, b)| !(a.is_finite() && b.is_finite()))
+        {
+            return Err(TableError::NotFinite { index });
         }
-        if x.windows(2).any(|w| w[1] <= w[0]) {
-            return Err("table x values must be strictly increasing".into());
+        if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(TableError::NotIncreasing { index: i + 1 });
         }
         Ok(Self { x, y })
     }

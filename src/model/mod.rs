@@ -8,6 +8,7 @@ pub mod builder;
 mod compile;
 pub mod connector;
 pub mod element;
+pub mod error;
 pub mod ids;
 pub mod nodes;
 pub mod observer;

@@ -10,6 +10,7 @@
 
 pub mod campbell;
 mod diagnose;
+pub mod error;
 pub mod frequency_response;
 pub mod linearize;
 pub mod modal;

@@ -412,7 +412,7 @@ fn undamped_eigen(lin: &LinearModel) -> Result<Vec<(C64, Vec<C64>)>, LinearError
         let m = lin.reduced_mass();
         Mat::from_fn(n, n, |i, j| 0.5 * (m[(i, j)] + m[(j, i)]))
     };
-    let (lam, x) = match crate::fe::eigen::dense_generalized(ks.as_ref(), ms.as_ref()) {
+    let (lam, x) = match crate::math::eigen::dense_generalized(ks.as_ref(), ms.as_ref()) {
         Ok(r) if r.0.iter().all(|v| v.is_finite()) => r,
         _ => {
             // K_r indefinite: Cholesky-of-M form, y = L^-T u

@@ -7,9 +7,10 @@
 
 use super::{BeamField, Boundary, Chain, Field, Item, Motion, Point, TmmError};
 use crate::fe;
-use crate::fe::sparse::Sparse;
 use crate::fe::system::Triplets;
 use crate::fe::{GeneralSection, Material, Section, ShearModel};
+use crate::math::eigen;
+use crate::math::sparse::Sparse;
 
 /// A DOF reference: global index and factor (geared branches scale the junction DOF).
 type Dof = (usize, f64);
@@ -253,10 +254,10 @@ impl CheckModel {
         if self.n == 0 {
             return Ok(0);
         }
-        Ok(fe::eigen::sturm_count(
+        Ok(eigen::sturm_count(
             self.k.as_ref(),
             self.m.as_ref(),
-            fe::hz_to_lambda(f_hz),
+            eigen::hz_to_lambda(f_hz),
         )?)
     }
 }

@@ -112,6 +112,9 @@ pub enum TmmError {
     /// The finite-element check failed.
     #[error(transparent)]
     Fe(#[from] crate::fe::FeError),
+    /// The Sturm count of the finite-element check failed.
+    #[error(transparent)]
+    Eigen(#[from] crate::math::EigenError),
 }
 
 /// Which motion a chain describes.

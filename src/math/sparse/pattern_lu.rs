@@ -1,5 +1,5 @@
-//! Sparse glue around faer: a fixed compressed-column pattern computed once per model and a
-//! sparse LU whose symbolic analysis is done once and whose numeric factorisation and
+//! The model's sparse system: a fixed compressed-column pattern computed once per model and
+//! a sparse LU whose symbolic analysis is done once and whose numeric factorisation and
 //! solves reuse preallocated scratch (numerics-notes section 1: "keep the sparsity pattern
 //! fixed per Model").
 
@@ -88,15 +88,17 @@ impl SparsePattern {
 }
 
 /// Why a sparse factorisation failed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum LuFailure {
     /// The structure is singular, or a pivot was zero or not finite; `index` is the
     /// (permuted-back) unknown where elimination failed, when known.
+    #[error("sparse LU: singular matrix{}", index.map(|i| format!(" (unknown {i})")).unwrap_or_default())]
     Singular {
         /// Unknown (row of the original system) most likely responsible.
         index: Option<usize>,
     },
     /// Memory could not be allocated.
+    #[error("sparse LU: out of memory")]
     OutOfMemory,
 }
 
@@ -113,7 +115,7 @@ pub enum LuFailure {
 /// redone only when the set of nonzeros changes between factorisations.
 ///
 /// [`SparseLu::for_repeated_solves`] factorises left-looking (simplicial) and keeps the
-/// factors as plain columns (`math/triangular.rs`), whose solve skips faer's permutation copies (the
+/// factors as plain columns (`math/sparse/triangular.rs`), whose solve skips faer's permutation copies (the
 /// 100-disk chain runs 3 % faster); for solvers that solve many times per factorisation
 /// (time integration).
 ///
