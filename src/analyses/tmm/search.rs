@@ -3,7 +3,7 @@
 
 use super::check::CheckModel;
 use super::propagate;
-use super::{Chain, Response, ResponseOptions, TmmError};
+use super::{Chain, OptionProblem, Response, ResponseOptions, TmmError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -224,152 +224,53 @@ fn touching_roots(ev: &mut Eval<'_>, a: f64, b: f64, n: usize) -> Vec<f64> {
     out
 }
 
+impl FreeVibrationOptions {
+    /// Checks the band, the tolerance, the grid and the FE refinement.
+    fn validate(&self) -> Result<(), TmmError> {
+        let (fmin, fmax) = (self.f_min_hz, self.f_max_hz);
+        if !(fmax.is_finite() && fmax > 0.0 && fmin.is_finite() && fmin >= 0.0 && fmin < fmax) {
+            return Err(TmmError::InvalidOptions(OptionProblem::Band {
+                f_min_hz: fmin,
+                f_max_hz: fmax,
+            }));
+        }
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) || self.grid_points < 2 {
+            return Err(TmmError::InvalidOptions(OptionProblem::Grid {
+                tolerance: self.tolerance,
+                grid_points: self.grid_points,
+            }));
+        }
+        if !(self.fe_refinement.is_finite() && self.fe_refinement > 0.0) {
+            return Err(TmmError::InvalidOptions(OptionProblem::FeRefinement {
+                fe_refinement: self.fe_refinement,
+            }));
+        }
+        Ok(())
+    }
+}
+
 /// Natural frequencies of the undamped chain in `(f_min, f_max]` (see the module docs).
 pub fn free_vibration(
     chain: &Chain,
     opts: &FreeVibrationOptions,
 ) -> Result<FreeVibration, TmmError> {
     chain.validate()?;
+    opts.validate()?;
     let (fmin, fmax) = (opts.f_min_hz, opts.f_max_hz);
-    if !(fmax.is_finite() && fmax > 0.0 && fmin.is_finite() && fmin >= 0.0 && fmin < fmax) {
-        return Err(TmmError::InvalidOptions(format!(
-            "the band must satisfy 0 <= f_min < f_max, got ({fmin}, {fmax}) Hz"
-        )));
-    }
-    if !(opts.tolerance.is_finite() && opts.tolerance > 0.0) || opts.grid_points < 2 {
-        return Err(TmmError::InvalidOptions(
-            "tolerance must be > 0 and grid_points >= 2".into(),
-        ));
-    }
-    if !(opts.fe_refinement.is_finite() && opts.fe_refinement > 0.0) {
-        return Err(TmmError::InvalidOptions("fe_refinement must be > 0".into()));
-    }
     // a rigid-body mode sits at exactly 0 Hz, where the determinant vanishes: start above
     let f_lo = if fmin > 0.0 { fmin } else { 1e-4 * fmax };
     let mut ev = Eval { chain, count: 0 };
-    let mut fe = if opts.fe_check {
-        Some(CheckModel::new(chain, fmax * 1.05, opts.fe_refinement)?)
+    let (mut roots, check, rigid) = if opts.fe_check {
+        let (roots, check, rigid) = checked_roots(&mut ev, opts, f_lo)?;
+        (roots, Some(check), rigid)
     } else {
-        None
+        let roots = grid_roots(&mut ev, f_lo, fmax, opts.grid_points, opts.tolerance)
+            .into_iter()
+            .map(|f| (f, 1))
+            .collect();
+        (roots, None, 0)
     };
-    let mut grid = opts.grid_points;
-    let mut rigid = 0;
-    if let Some(fe) = &fe {
-        rigid = fe.count_below(f_lo)?;
-        let n_band = fe.count_below(fmax)?.saturating_sub(rigid);
-        grid = grid.max(12 * (n_band + 1));
-    }
-    // (frequency, multiplicity)
-    let mut roots: Vec<(f64, usize)> = grid_roots(&mut ev, f_lo, fmax, grid, opts.tolerance)
-        .into_iter()
-        .map(|f| (f, 1))
-        .collect();
-    let mut check = None;
-    if fe.is_some() {
-        let mut refinements = 0;
-        let mut refined = 0;
-        let mut refine = opts.fe_refinement;
-        let mut searched: Vec<(f64, f64)> = Vec::new();
-        loop {
-            let model = fe.as_ref().expect("fe model");
-            roots.sort_by(|a, b| a.0.total_cmp(&b.0));
-            // interval ends: f_lo, midpoints between roots, f_max
-            let mut ends = vec![f_lo];
-            for w in roots.windows(2) {
-                ends.push(0.5 * (w[0].0 + w[1].0));
-            }
-            ends.push(fmax);
-            let counts: Vec<usize> = ends
-                .iter()
-                .map(|&f| model.count_below(f))
-                .collect::<Result<_, _>>()?;
-            let nint = ends.len() - 1;
-            let mut missing = None;
-            let mut fe_short = false;
-            for j in 0..nint {
-                let fe_n = counts[j + 1].saturating_sub(counts[j]);
-                let tmm_n = if roots.is_empty() { 0 } else { roots[j].1 };
-                if fe_n > tmm_n {
-                    missing = Some((ends[j], ends[j + 1], fe_n, tmm_n));
-                    break;
-                }
-                // an FE eigenvalue may sit just above the top of the band
-                if fe_n < tmm_n && j + 1 < nint {
-                    fe_short = true;
-                }
-            }
-            let fe_total = counts[nint].saturating_sub(counts[0]);
-            let tmm_total: usize = roots.iter().map(|r| r.1).sum();
-            if missing.is_none() && !fe_short {
-                check = Some(RootCheck {
-                    fe_dofs: model.n,
-                    rigid_modes: rigid,
-                    fe_count: fe_total,
-                    tmm_count: tmm_total,
-                    refined_intervals: refined,
-                    fe_refinements: refinements,
-                    passed: true,
-                });
-                break;
-            }
-            if (fe_short || missing.is_some()) && refinements < 2 {
-                // close roots: make the FE model accurate enough to separate them first
-                refinements += 1;
-                refine *= 3.0;
-                fe = Some(CheckModel::new(chain, fmax * 1.05, refine)?);
-                continue;
-            }
-            let Some((a, b, fe_n, tmm_n)) = missing else {
-                // the FE model cannot separate two roots: report, do not fail
-                check = Some(RootCheck {
-                    fe_dofs: model.n,
-                    rigid_modes: rigid,
-                    fe_count: fe_total,
-                    tmm_count: tmm_total,
-                    refined_intervals: refined,
-                    fe_refinements: refinements,
-                    passed: false,
-                });
-                break;
-            };
-            if searched.iter().any(|&(x, y)| x == a && y == b) {
-                // searched before: an excess on an interval whose only root is a touching
-                // one is that root's multiplicity (touching roots come in even numbers)
-                let inside: Vec<usize> = (0..roots.len())
-                    .filter(|&k| roots[k].0 > a && roots[k].0 <= b)
-                    .collect();
-                if inside.len() == 1 && roots[inside[0]].1 >= 2 && (fe_n - tmm_n) % 2 == 0 {
-                    roots[inside[0]].1 += fe_n - tmm_n;
-                    continue;
-                }
-                return Err(TmmError::MissedRoots {
-                    low_hz: a,
-                    high_hz: b,
-                    fe_count: fe_n,
-                    found: tmm_n,
-                });
-            }
-            searched.push((a, b));
-            refined += 1;
-            let n_fine = (grid * 20).clamp(200, 20_000);
-            let mut new: Vec<(f64, usize)> = grid_roots(&mut ev, a, b, n_fine, opts.tolerance)
-                .into_iter()
-                .map(|f| (f, 1))
-                .collect();
-            let known: Vec<f64> = roots.iter().map(|r| r.0).collect();
-            new.retain(|r| known.iter().all(|k| (k - r.0).abs() > 1e-9 * r.0));
-            if new.is_empty() {
-                for f in touching_roots(&mut ev, a, b, 400) {
-                    if known.iter().all(|k| (k - f).abs() > 1e-9 * f) {
-                        // even multiplicity, at least two; the count check raises it
-                        new.push((f, 2));
-                    }
-                }
-            }
-            roots.extend(new);
-        }
-    }
-    roots.sort_by(|a, b| a.0.total_cmp(&b.0));
+    roots.sort_by(|a: &(f64, usize), b| a.0.total_cmp(&b.0));
     let mut modes = Vec::new();
     if fmin == 0.0 && rigid > 0 {
         modes.push(TmmMode {
@@ -401,4 +302,156 @@ pub fn free_vibration(
         check,
         evaluations: ev.count,
     })
+}
+
+/// The FE counts against the roots: below each interval end (`f_lo`, the midpoints
+/// between roots, `f_max`), and the first interval holding more FE eigenvalues than roots.
+struct Comparison {
+    /// the first interval short of roots: (low, high, FE eigenvalues, roots)
+    missing: Option<(f64, f64, usize, usize)>,
+    /// an interval (not the top one) holds fewer FE eigenvalues than roots
+    fe_short: bool,
+    /// FE eigenvalues in the band
+    fe_total: usize,
+    /// roots in the band, with multiplicity
+    tmm_total: usize,
+}
+
+impl Comparison {
+    fn of(
+        model: &CheckModel,
+        roots: &mut [(f64, usize)],
+        f_lo: f64,
+        fmax: f64,
+    ) -> Result<Self, TmmError> {
+        roots.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // interval ends: f_lo, midpoints between roots, f_max
+        let mut ends = vec![f_lo];
+        for w in roots.windows(2) {
+            ends.push(0.5 * (w[0].0 + w[1].0));
+        }
+        ends.push(fmax);
+        let counts: Vec<usize> = ends
+            .iter()
+            .map(|&f| model.count_below(f))
+            .collect::<Result<_, _>>()?;
+        let nint = ends.len() - 1;
+        let mut missing = None;
+        let mut fe_short = false;
+        for j in 0..nint {
+            let fe_n = counts[j + 1].saturating_sub(counts[j]);
+            let tmm_n = if roots.is_empty() { 0 } else { roots[j].1 };
+            if fe_n > tmm_n {
+                missing = Some((ends[j], ends[j + 1], fe_n, tmm_n));
+                break;
+            }
+            // an FE eigenvalue may sit just above the top of the band
+            if fe_n < tmm_n && j + 1 < nint {
+                fe_short = true;
+            }
+        }
+        Ok(Self {
+            missing,
+            fe_short,
+            fe_total: counts[nint].saturating_sub(counts[0]),
+            tmm_total: roots.iter().map(|r| r.1).sum(),
+        })
+    }
+}
+
+/// The roots of the band checked against the FE Sturm count (see the module docs): the
+/// roots with their multiplicities, the check, and the number of rigid-body modes.
+fn checked_roots(
+    ev: &mut Eval<'_>,
+    opts: &FreeVibrationOptions,
+    f_lo: f64,
+) -> Result<(Vec<(f64, usize)>, RootCheck, usize), TmmError> {
+    let (chain, fmax) = (ev.chain, opts.f_max_hz);
+    let mut model = CheckModel::new(chain, fmax * 1.05, opts.fe_refinement)?;
+    let rigid = model.count_below(f_lo)?;
+    let n_band = model.count_below(fmax)?.saturating_sub(rigid);
+    let grid = opts.grid_points.max(12 * (n_band + 1));
+    // (frequency, multiplicity)
+    let mut roots: Vec<(f64, usize)> = grid_roots(ev, f_lo, fmax, grid, opts.tolerance)
+        .into_iter()
+        .map(|f| (f, 1))
+        .collect();
+    let mut refinements = 0;
+    let mut refined = 0;
+    let mut refine = opts.fe_refinement;
+    let mut searched: Vec<(f64, f64)> = Vec::new();
+    loop {
+        let cmp = Comparison::of(&model, &mut roots, f_lo, fmax)?;
+        let check = |passed: bool| RootCheck {
+            fe_dofs: model.n,
+            rigid_modes: rigid,
+            fe_count: cmp.fe_total,
+            tmm_count: cmp.tmm_total,
+            refined_intervals: refined,
+            fe_refinements: refinements,
+            passed,
+        };
+        if cmp.missing.is_none() && !cmp.fe_short {
+            return Ok((roots, check(true), rigid));
+        }
+        if refinements < 2 {
+            // close roots: make the FE model accurate enough to separate them first
+            refinements += 1;
+            refine *= 3.0;
+            model = CheckModel::new(chain, fmax * 1.05, refine)?;
+            continue;
+        }
+        let Some((a, b, fe_n, tmm_n)) = cmp.missing else {
+            // the FE model cannot separate two roots: report, do not fail
+            return Ok((roots, check(false), rigid));
+        };
+        if searched.iter().any(|&(x, y)| x == a && y == b) {
+            // searched before: an excess on an interval whose only root is a touching
+            // one is that root's multiplicity (touching roots come in even numbers)
+            let inside: Vec<usize> = (0..roots.len())
+                .filter(|&k| roots[k].0 > a && roots[k].0 <= b)
+                .collect();
+            if inside.len() == 1 && roots[inside[0]].1 >= 2 && (fe_n - tmm_n) % 2 == 0 {
+                roots[inside[0]].1 += fe_n - tmm_n;
+                continue;
+            }
+            return Err(TmmError::MissedRoots {
+                low_hz: a,
+                high_hz: b,
+                fe_count: fe_n,
+                found: tmm_n,
+            });
+        }
+        searched.push((a, b));
+        refined += 1;
+        let new = search_again(ev, &roots, (a, b), grid, opts.tolerance);
+        roots.extend(new);
+    }
+}
+
+/// Roots in `[a, b]` not yet among `roots`: sign changes on a fine grid, or, if there are
+/// none, touching roots (multiplicity at least two; the count check raises it).
+fn search_again(
+    ev: &mut Eval<'_>,
+    roots: &[(f64, usize)],
+    (a, b): (f64, f64),
+    grid: usize,
+    tol: f64,
+) -> Vec<(f64, usize)> {
+    let n_fine = (grid * 20).clamp(200, 20_000);
+    let mut new: Vec<(f64, usize)> = grid_roots(ev, a, b, n_fine, tol)
+        .into_iter()
+        .map(|f| (f, 1))
+        .collect();
+    let known: Vec<f64> = roots.iter().map(|r| r.0).collect();
+    new.retain(|r| known.iter().all(|k| (k - r.0).abs() > 1e-9 * r.0));
+    if new.is_empty() {
+        for f in touching_roots(ev, a, b, 400) {
+            if known.iter().all(|k| (k - f).abs() > 1e-9 * f) {
+                // even multiplicity, at least two; the count check raises it
+                new.push((f, 2));
+            }
+        }
+    }
+    new
 }
