@@ -1,4 +1,5 @@
-//! Signal metrics of seed 001 (Figs. 6-11): RMS, peak-to-peak value (PPV), fundamental
+//! Signal metrics of the UUV shaft paper ("A Multi-Body Dynamic Study on the Torsional
+//! Vibrations of a Propulsion Shaft System", Figs. 6-11): RMS, peak-to-peak value (PPV), fundamental
 //! frequency amplitude (FFA), single-sided amplitude spectra (rustfft), spectral peak
 //! picking with interpolation, and the natural frequencies of an impulse response.
 //!
@@ -25,7 +26,7 @@ use std::f64::consts::PI;
 pub enum SignalError {
     /// The signal has no samples (or too few for the requested operation).
     #[error("signal too short: {0}")]
-    TooShort(String),
+    TooShort(Shortfall),
     /// A sample is NaN or infinite.
     #[error("signal sample {index} is not finite")]
     NonFinite {
@@ -57,15 +58,64 @@ pub enum SignalError {
     },
     /// An option is out of range.
     #[error("invalid option: {0}")]
-    InvalidOption(String),
+    InvalidOption(OptionProblem),
+}
+
+/// How short a signal or spectrum is.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Shortfall {
+    /// Too few samples.
+    #[error("{samples} samples, at least {needed} needed")]
+    Samples {
+        /// samples given
+        samples: usize,
+        /// samples needed
+        needed: usize,
+    },
+    /// Too few spectral bins.
+    #[error("spectrum has fewer than {needed} bins")]
+    Bins {
+        /// bins given
+        bins: usize,
+        /// bins needed
+        needed: usize,
+    },
+}
+
+/// Which option of a signal metric is out of range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum OptionProblem {
+    /// The integer-period tolerance of [`fundamental_amplitude`].
+    #[error("tolerance must be finite and >= 0, got {tolerance}")]
+    Tolerance {
+        /// the tolerance, periods
+        tolerance: f64,
+    },
+    /// The time constant of an exponential window.
+    #[error("exponential window decay time must be positive, got {decay_time}")]
+    DecayTime {
+        /// the time constant, s
+        decay_time: f64,
+    },
+    /// The zero padding of a spectrum.
+    #[error("zero-pad factor must be 1 to 1024, got {zero_pad_factor}")]
+    ZeroPad {
+        /// the factor
+        zero_pad_factor: usize,
+    },
+    /// Peak options out of range (negative height, prominence below 1, empty band).
+    #[error("{0:?}")]
+    Peaks(PeakOptions),
 }
 
 fn check(x: &[f64], min_len: usize) -> Result<(), SignalError> {
     if x.len() < min_len {
-        return Err(SignalError::TooShort(format!(
-            "{} samples, at least {min_len} needed",
-            x.len()
-        )));
+        return Err(SignalError::TooShort(Shortfall::Samples {
+            samples: x.len(),
+            needed: min_len,
+        }));
     }
     match x.iter().position(|v| !v.is_finite()) {
         Some(index) => Err(SignalError::NonFinite { index }),
@@ -120,7 +170,7 @@ pub fn single_bin_dft(x: &[f64], dt: f64, f: f64) -> Result<Complex<f64>, Signal
     Ok(s * (2.0 / x.len() as f64))
 }
 
-/// Fundamental frequency amplitude (seed 001): `2 |X_m| / N`, with `m = f N dt` the number
+/// Fundamental frequency amplitude (the UUV shaft paper): `2 |X_m| / N`, with `m = f N dt` the number
 /// of periods of `f` in the window, which must be an integer within `tolerance` periods
 /// (else [`SignalError::NotIntegerPeriods`]). The bin is evaluated as an exact single-bin
 /// DFT with twiddle angles `2 pi ((m n) mod N) / N` reduced in integers, so the result is
@@ -139,9 +189,9 @@ pub fn fundamental_amplitude(
         return Err(SignalError::InvalidFrequency { frequency, nyquist });
     }
     if !(tolerance.is_finite() && tolerance >= 0.0) {
-        return Err(SignalError::InvalidOption(format!(
-            "tolerance must be finite and >= 0, got {tolerance}"
-        )));
+        return Err(SignalError::InvalidOption(OptionProblem::Tolerance {
+            tolerance,
+        }));
     }
     let periods = frequency * n as f64 * dt;
     let m = periods.round();
@@ -187,9 +237,9 @@ impl Window {
                 .collect()),
             Window::Exponential { decay_time } => {
                 if !(decay_time.is_finite() && decay_time > 0.0) {
-                    return Err(SignalError::InvalidOption(format!(
-                        "exponential window decay time must be positive, got {decay_time}"
-                    )));
+                    return Err(SignalError::InvalidOption(OptionProblem::DecayTime {
+                        decay_time,
+                    }));
                 }
                 Ok((0..n)
                     .map(|k| (-(k as f64) * dt / decay_time).exp())
@@ -227,9 +277,9 @@ pub fn amplitude_spectrum(
     check(x, 2)?;
     check_dt(dt)?;
     if zero_pad_factor == 0 || zero_pad_factor > 1024 {
-        return Err(SignalError::InvalidOption(format!(
-            "zero-pad factor must be 1 to 1024, got {zero_pad_factor}"
-        )));
+        return Err(SignalError::InvalidOption(OptionProblem::ZeroPad {
+            zero_pad_factor,
+        }));
     }
     let n = x.len();
     let w = window.weights(n, dt)?;
@@ -311,14 +361,15 @@ impl Default for PeakOptions {
 pub fn find_peaks(spectrum: &Spectrum, options: &PeakOptions) -> Result<Vec<Peak>, SignalError> {
     let o = options;
     if !(o.min_relative_height >= 0.0 && o.min_prominence_ratio >= 1.0 && o.f_min <= o.f_max) {
-        return Err(SignalError::InvalidOption(format!("{o:?}")));
+        return Err(SignalError::InvalidOption(OptionProblem::Peaks(*o)));
     }
     let a = &spectrum.amplitudes;
     let n = a.len();
     if n < 3 {
-        return Err(SignalError::TooShort(
-            "spectrum has fewer than 3 bins".into(),
-        ));
+        return Err(SignalError::TooShort(Shortfall::Bins {
+            bins: n,
+            needed: 3,
+        }));
     }
     let in_band = |k: usize| {
         let f = spectrum.frequencies[k];
@@ -424,8 +475,8 @@ impl Default for ImpulseOptions {
     }
 }
 
-/// Natural frequencies read from an impulse (impact-test) response, as in seed 001's free
-/// vibration analysis: amplitude spectrum (window, zero padding) and its interpolated peaks,
+/// Natural frequencies read from an impulse (impact-test) response, as in the UUV shaft
+/// paper's free vibration analysis: amplitude spectrum (window, zero padding) and its interpolated peaks,
 /// sorted by frequency. For a mode of damping ratio zeta the spectral peak lies at
 /// `f_n sqrt(1 - 2 zeta^2)` (the magnitude maximum of the displacement response), i.e. within
 /// `zeta^2 f_n` of the natural frequency.

@@ -1,4 +1,6 @@
-//! Resilient suspension of a rigid body on cylindrical isolators (seed 002, section 6).
+//! Resilient suspension of a rigid body on cylindrical isolators (the reduction-gear paper:
+//! M. Codda, P. Fanghella, R. Iaccarino, "Optimal synthesis of an elastic suspension system
+//! for a marine reduction gear by multibody modelling", section 6).
 //!
 //! Two levels:
 //! - **general**: any number of [`Isolator`]s at any positions and axis orientations under a
@@ -16,7 +18,7 @@
 //! ```
 //! use driveline::analyses::suspension::{SuspensionDesign, RigidBodyInertia, undamped_modes};
 //! let d = SuspensionDesign::table3_iteration0();
-//! let k = d.stiffness_totals();                       // seed 002 eq. 1
+//! let k = d.stiffness_totals();                       // the paper's eq. 1
 //! let iso = d.isolators(1e-3).unwrap();               // D = 1e-3 s * K
 //! let kk = driveline::analyses::suspension::stiffness_matrix(&iso);
 //! assert!((kk[(3, 3)] - k[3]).abs() < 1e-6 * k[3]);    // eq. 1 is the diagonal
@@ -38,13 +40,15 @@ pub enum SuspensionError {
         /// position in the list
         index: usize,
         /// what is wrong
-        why: String,
+        why: IsolatorProblem,
     },
     /// The mass or inertia is invalid (not finite, not positive definite).
     #[error("invalid rigid-body inertia: {0}")]
-    InvalidInertia(String),
+    InvalidInertia(InertiaProblem),
     /// A design variable is outside the paper's Table 2 bounds.
-    #[error("design variable {name} = {value} is outside [{min}, {max}] (seed 002 Table 2)")]
+    #[error(
+        "design variable {name} = {value} is outside [{min}, {max}] (the reduction-gear paper, Table 2)"
+    )]
     OutOfBounds {
         /// variable name
         name: &'static str,
@@ -56,15 +60,74 @@ pub enum SuspensionError {
         max: f64,
     },
     /// A design vector has non-finite entries.
-    #[error("invalid design: {0}")]
-    InvalidDesign(String),
+    #[error("invalid design: non-finite design vector {design:?}")]
+    InvalidDesign {
+        /// the design vector `[K_a, K_r, x_A, y_A, z_A, x_B, y_B, z_B]`
+        design: [f64; 8],
+    },
     /// The eigenvalue solver failed.
-    #[error("eigenvalue problem failed: {0}")]
-    Eigen(String),
+    #[error("eigenvalue problem failed: {problem}")]
+    Eigen {
+        /// what failed
+        problem: &'static str,
+    },
+}
+
+/// What is wrong with an isolator.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum IsolatorProblem {
+    /// The position or the axis has a non-finite component.
+    #[error("position and axis must be finite")]
+    NotFinite,
+    /// The axis is not a unit vector.
+    #[error("axis must be a unit vector (norm {norm})")]
+    Axis {
+        /// the axis' norm
+        norm: f64,
+    },
+    /// A stiffness or damping is negative or not finite.
+    #[error("{what} must be finite and >= 0, got {value}")]
+    Coefficient {
+        /// `k_axial`, `k_radial`, `c_axial` or `c_radial`
+        what: &'static str,
+        /// its value
+        value: f64,
+    },
+}
+
+/// What is wrong with a rigid body's mass or inertia.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum InertiaProblem {
+    /// The mass is not finite and positive.
+    #[error("mass must be finite and positive, got {mass}")]
+    Mass {
+        /// the mass, kg
+        mass: f64,
+    },
+    /// The inertia tensor has a non-finite entry or is not symmetric.
+    #[error("inertia must be finite and symmetric")]
+    NotSymmetric,
+    /// The inertia tensor is not positive definite.
+    #[error("inertia must be positive definite")]
+    NotPositiveDefinite,
+    /// The 6x6 mass matrix has no Cholesky factor.
+    #[error("mass matrix not positive definite")]
+    MassMatrix,
+    /// The 6x6 mass matrix cannot be inverted.
+    #[error("singular mass matrix")]
+    SingularMassMatrix,
+    /// A mass or principal inertia of the uncoupled frequencies is not finite and positive.
+    #[error("mass and inertias must be finite and positive, got {values:?}")]
+    Uncoupled {
+        /// `[m, m, m, Jxx, Jyy, Jzz]`
+        values: [f64; 6],
+    },
 }
 
 /// A cylindrical isolator between ground and the body: axial stiffness along its axis,
-/// radial stiffness in the two perpendicular directions (seed 002 section 6).
+/// radial stiffness in the two perpendicular directions (the reduction-gear paper, section 6).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Isolator {
     /// attachment point relative to the body's CM, m
@@ -109,18 +172,18 @@ impl Isolator {
     }
 
     fn validate(&self, index: usize) -> Result<(), SuspensionError> {
-        let bad = |why: String| SuspensionError::InvalidIsolator { index, why };
+        let bad = |why: IsolatorProblem| SuspensionError::InvalidIsolator { index, why };
         if self
             .position
             .iter()
             .chain(&self.axis)
             .any(|v| !v.is_finite())
         {
-            return Err(bad("position and axis must be finite".into()));
+            return Err(bad(IsolatorProblem::NotFinite));
         }
         let n = Vector3::from(self.axis).norm();
         if (n - 1.0).abs() > 1e-9 {
-            return Err(bad(format!("axis must be a unit vector (norm {n})")));
+            return Err(bad(IsolatorProblem::Axis { norm: n }));
         }
         for (name, v) in [
             ("k_axial", self.k_axial),
@@ -129,7 +192,10 @@ impl Isolator {
             ("c_radial", self.c_radial),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(bad(format!("{name} must be finite and >= 0, got {v}")));
+                return Err(bad(IsolatorProblem::Coefficient {
+                    what: name,
+                    value: v,
+                }));
             }
         }
         Ok(())
@@ -195,20 +261,20 @@ impl RigidBodyInertia {
     /// Validates: positive finite mass, symmetric positive-definite inertia.
     pub fn new(mass: f64, inertia: Matrix3<f64>) -> Result<Self, SuspensionError> {
         if !(mass.is_finite() && mass > 0.0) {
-            return Err(SuspensionError::InvalidInertia(format!(
-                "mass must be finite and positive, got {mass}"
-            )));
+            return Err(SuspensionError::InvalidInertia(InertiaProblem::Mass {
+                mass,
+            }));
         }
         if inertia.iter().any(|v| !v.is_finite())
             || (inertia - inertia.transpose()).abs().max() > 1e-9 * inertia.abs().max()
         {
             return Err(SuspensionError::InvalidInertia(
-                "inertia must be finite and symmetric".into(),
+                InertiaProblem::NotSymmetric,
             ));
         }
         if inertia.cholesky().is_none() {
             return Err(SuspensionError::InvalidInertia(
-                "inertia must be positive definite".into(),
+                InertiaProblem::NotPositiveDefinite,
             ));
         }
         Ok(Self { mass, inertia })
@@ -272,11 +338,11 @@ pub fn undamped_modes(
     let m = body.mass_matrix();
     let l = m
         .cholesky()
-        .ok_or_else(|| SuspensionError::InvalidInertia("mass matrix not positive definite".into()))?
+        .ok_or(SuspensionError::InvalidInertia(InertiaProblem::MassMatrix))?
         .l();
-    let linv = l
-        .try_inverse()
-        .ok_or_else(|| SuspensionError::Eigen("singular Cholesky factor".into()))?;
+    let linv = l.try_inverse().ok_or(SuspensionError::Eigen {
+        problem: "singular Cholesky factor",
+    })?;
     let a = linv * k * linv.transpose();
     let a = 0.5 * (a + a.transpose());
     let eig = a.symmetric_eigen();
@@ -306,7 +372,9 @@ pub fn damped_modes(
     let minv = body
         .mass_matrix()
         .try_inverse()
-        .ok_or_else(|| SuspensionError::InvalidInertia("singular mass matrix".into()))?;
+        .ok_or(SuspensionError::InvalidInertia(
+            InertiaProblem::SingularMassMatrix,
+        ))?;
     let mk = minv * k;
     let mc = minv * c;
     let a = faer::Mat::<f64>::from_fn(12, 12, |i, j| match (i < 6, j < 6) {
@@ -315,9 +383,9 @@ pub fn damped_modes(
         (false, true) => -mk[(i - 6, j)],
         (false, false) => -mc[(i - 6, j - 6)],
     });
-    let evd = a
-        .eigen()
-        .map_err(|e| SuspensionError::Eigen(format!("{e:?}")))?;
+    let evd = a.eigen().map_err(|_| SuspensionError::Eigen {
+        problem: "the state-space eigen decomposition did not converge",
+    })?;
     let (s, u) = (evd.S(), evd.U());
     let scale = a.norm_max().max(1.0);
     let mut out = Vec::new();
@@ -353,7 +421,7 @@ pub fn damped_modes(
     Ok(out)
 }
 
-/// The paper's 8 design variables (seed 002 section 6, Table 2): stiffnesses in N/m,
+/// The paper's 8 design variables (the reduction-gear paper, section 6, Table 2): stiffnesses in N/m,
 /// positions in m relative to the gearbox CM.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SuspensionDesign {
@@ -378,7 +446,8 @@ pub struct SuspensionDesign {
 /// Names of the design variables in [`SuspensionDesign::to_array`] order.
 pub const DESIGN_VARIABLES: [&str; 8] = ["K_a", "K_r", "x_A", "y_A", "z_A", "x_B", "y_B", "z_B"];
 
-/// Seed 002 Table 2 bounds `(min, max)` in [`SuspensionDesign::to_array`] order (SI).
+/// The reduction-gear paper's Table 2 bounds `(min, max)` in [`SuspensionDesign::to_array`]
+/// order (SI).
 pub const DESIGN_BOUNDS: [(f64, f64); 8] = [
     (1e7, 1e10),
     (1e5, 1e9),
@@ -393,7 +462,7 @@ pub const DESIGN_BOUNDS: [(f64, f64); 8] = [
 /// Damping time of the isolators in `reference-gearbox.md`: `D = 1e-3 s * K`.
 pub const REFERENCE_DAMPING_TIME: f64 = 1e-3;
 
-/// Seed 002 Table 3: the published f_RX (Hz) at iterations 0 and 5.
+/// The reduction-gear paper's Table 3: the published f_RX (Hz) at iterations 0 and 5.
 pub const TABLE3_F_RX_HZ: [f64; 2] = [147.8, 86.2];
 
 impl SuspensionDesign {
@@ -407,9 +476,7 @@ impl SuspensionDesign {
     /// From `[K_a, K_r, x_A, y_A, z_A, x_B, y_B, z_B]`; errors on non-finite entries.
     pub fn from_array(v: [f64; 8]) -> Result<Self, SuspensionError> {
         if v.iter().any(|x| !x.is_finite()) {
-            return Err(SuspensionError::InvalidDesign(format!(
-                "non-finite design vector {v:?}"
-            )));
+            return Err(SuspensionError::InvalidDesign { design: v });
         }
         Ok(Self {
             k_a: v[0],
@@ -442,7 +509,7 @@ impl SuspensionDesign {
         Ok(())
     }
 
-    /// Seed 002 Table 3, iteration 0 (the starting design).
+    /// The reduction-gear paper's Table 3, iteration 0 (the starting design).
     pub fn table3_iteration0() -> Self {
         Self {
             k_a: 1.00e8,
@@ -456,7 +523,7 @@ impl SuspensionDesign {
         }
     }
 
-    /// Seed 002 Table 3, iteration 5 (the optimum).
+    /// The reduction-gear paper's Table 3, iteration 5 (the optimum).
     pub fn table3_iteration5() -> Self {
         Self {
             k_a: 4.65e7,
@@ -498,7 +565,7 @@ impl SuspensionDesign {
         Ok(v)
     }
 
-    /// Seed 002 eq. 1: `[K_totX, K_totY, K_totZ, K_totRX, K_totRY, K_totRZ]` (N/m, N m/rad).
+    /// The reduction-gear paper's eq. 1: `[K_totX, K_totY, K_totZ, K_totRX, K_totRY, K_totRZ]` (N/m, N m/rad).
     /// These are exactly the diagonal of [`stiffness_matrix`] for this layout (checked in
     /// `tests/suspension_*.rs`, to round-off over 200 random designs), so the layout is as
     /// described. The layout also has off-diagonal couplings that eq. 1 leaves out:
@@ -518,7 +585,7 @@ impl SuspensionDesign {
         ]
     }
 
-    /// Seed 002's six uncoupled frequencies (Hz) `[f_X, f_Y, f_Z, f_RX, f_RY, f_RZ]`:
+    /// The reduction-gear paper's six uncoupled frequencies (Hz) `[f_X, f_Y, f_Z, f_RX, f_RY, f_RZ]`:
     /// `f = sqrt(K_tot / M) / 2 pi` with `M` and the diagonal inertias `[Jxx, Jyy, Jzz]`.
     pub fn uncoupled_frequencies(
         &self,
@@ -534,16 +601,16 @@ impl SuspensionDesign {
             inertia_diagonal[2],
         ];
         if m.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return Err(SuspensionError::InvalidInertia(format!(
-                "mass and inertias must be finite and positive, got {m:?}"
-            )));
+            return Err(SuspensionError::InvalidInertia(InertiaProblem::Uncoupled {
+                values: m,
+            }));
         }
         let k = self.stiffness_totals();
         Ok(std::array::from_fn(|i| (k[i] / m[i]).sqrt() / (2.0 * PI)))
     }
 
-    /// Seed 002 Table 2 objective: `max(f_X, f_Y, f_Z, f_RX, f_RY, f_RZ)` of the uncoupled
-    /// frequencies (Hz), to be minimised.
+    /// The reduction-gear paper's Table 2 objective: `max(f_X, f_Y, f_Z, f_RX, f_RY, f_RZ)`
+    /// of the uncoupled frequencies (Hz), to be minimised.
     pub fn objective(&self, mass: f64, inertia_diagonal: [f64; 3]) -> Result<f64, SuspensionError> {
         Ok(self
             .uncoupled_frequencies(mass, inertia_diagonal)?

@@ -118,11 +118,7 @@ impl Chart {
         let mut svg = String::new();
         {
             let root = SVGBackend::with_string(&mut svg, (1200, 700)).into_drawing_area();
-            self.draw(&root, x_range.clone(), y_range.clone())
-                .map_err(|message| PlotError::Draw {
-                    path: svg_path.clone(),
-                    message,
-                })?;
+            self.draw(&root, &svg_path, x_range.clone(), y_range.clone())?;
         }
         crate::io::atomic::write_atomic(&svg_path, svg.as_bytes()).map_err(|source| {
             PlotError::Io {
@@ -137,14 +133,11 @@ impl Chart {
         let tmp = crate::io::atomic::temporary_name(&png_path).with_extension("png");
         let drawn = {
             let root = BitMapBackend::new(&tmp, (1200, 700)).into_drawing_area();
-            self.draw(&root, x_range, y_range)
+            self.draw(&root, &png_path, x_range, y_range)
         };
-        if let Err(message) = drawn {
+        if let Err(e) = drawn {
             let _ = std::fs::remove_file(&tmp);
-            return Err(PlotError::Draw {
-                path: png_path,
-                message,
-            });
+            return Err(e);
         }
         std::fs::rename(&tmp, &png_path).map_err(|source| {
             let _ = std::fs::remove_file(&tmp);
@@ -178,13 +171,18 @@ impl Chart {
         Ok((pad(x0, x1, 0.0), pad(y0, y1, 0.05)))
     }
 
+    /// Draws the chart on `root`; a backend failure is [`PlotError::Draw`] for `path`.
     fn draw<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, plotters::coord::Shift>,
+        path: &Path,
         x_range: std::ops::Range<f64>,
         y_range: std::ops::Range<f64>,
-    ) -> Result<(), String> {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    ) -> Result<(), PlotError> {
+        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| PlotError::Draw {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        };
         let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
         root.fill(&WHITE).map_err(err)?;
         let mut chart = ChartBuilder::on(root)

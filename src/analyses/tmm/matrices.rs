@@ -1,5 +1,6 @@
-//! Field and point (discontinuity) matrices of the transfer-matrix method (seed 000,
-//! Figs. 15-20, eq. 4-6).
+//! Field and point (discontinuity) matrices of the transfer-matrix method (the couplings
+//! paper, "Modeling of Shaft Couplings for Alignment and Vibration Calculations", Figs.
+//! 15-20, eq. 4-6).
 //!
 //! State vectors and sign conventions (all SI):
 //! - axial `{u, N}`, `N = EA u'` (tension positive); torsion `{phi, Q}`, `Q = G J phi'`;
@@ -7,7 +8,7 @@
 //!   section rotation `psi` (Timoshenko), `M = EI theta'`, and `V` the shear resultant with
 //!   `M' = V` (Euler-Bernoulli: `V = EI w'''`), so that `V' = mu omega^2 w + q`.
 //!
-//! The seed prints its matrices with the opposite sign of `N` and `Q` in the spring and
+//! The paper prints its matrices with the opposite sign of `N` and `Q` in the spring and
 //! damper entries of Figs. 18-19 (`-1/k`) and a garbled Fig. 17 (mismatched dimensions in
 //! rows 1-2); the matrices here are re-derived from the governing equations and checked
 //! against closed forms in `tests/tmm_closed_form.rs`. Fig. 20 (moment release with a lumped
@@ -25,7 +26,7 @@ fn sinc(x: f64) -> f64 {
     }
 }
 
-/// Field matrix of a uniform rod in axial vibration (seed 000, Fig. 15), state `{u, N}`:
+/// Field matrix of a uniform rod in axial vibration (the couplings paper, Fig. 15), state `{u, N}`:
 /// `[[cos bL, sin bL/(EA b)], [-EA b sin bL, cos bL]]`, `b = omega sqrt(mu/EA)`, written
 /// with `sinc` so it is regular at `omega = 0` (the static flexibility `L/EA`).
 pub fn rod_field(length: f64, ea: f64, mass_per_length: f64, omega: f64) -> Matrix2<f64> {
@@ -41,7 +42,7 @@ pub fn rod_field(length: f64, ea: f64, mass_per_length: f64, omega: f64) -> Matr
     )
 }
 
-/// Field matrix of a uniform shaft in torsional vibration (seed 000, Fig. 16), state
+/// Field matrix of a uniform shaft in torsional vibration (the couplings paper, Fig. 16), state
 /// `{phi, Q}`: the rod matrix with `G J` and the polar mass moment per length `rho Ip`.
 pub fn shaft_field(length: f64, gj: f64, inertia_per_length: f64, omega: f64) -> Matrix2<f64> {
     rod_field(length, gj, inertia_per_length, omega)
@@ -49,7 +50,7 @@ pub fn shaft_field(length: f64, gj: f64, inertia_per_length: f64, omega: f64) ->
 
 /// The functions `g0 = (cosh z + cos z)/2`, `g1 = (sinh z + sin z)/(2z)`,
 /// `g2 = (cosh z - cos z)/(2 z^2)`, `g3 = (sinh z - sin z)/(2 z^3)`, `g4 = (g0 - 1)/z^4` of
-/// `z = alpha L` (seed 000 Fig. 17's `A3, A1, A4, A2` divided by powers of `alpha L`; `g4`
+/// `z = alpha L` (the couplings paper's Fig. 17 `A3, A1, A4, A2` divided by powers of `alpha L`; `g4`
 /// integrates the distributed load), by their series `sum z^(4k)/(4k + j)!` for `z < 1`
 /// (no cancellation) and the closed forms above.
 pub fn krylov(z: f64) -> [f64; 5] {
@@ -82,7 +83,7 @@ pub fn krylov(z: f64) -> [f64; 5] {
     }
 }
 
-/// Field matrix of a uniform Euler-Bernoulli beam (seed 000, Fig. 17), state
+/// Field matrix of a uniform Euler-Bernoulli beam (the couplings paper, Fig. 17), state
 /// `{w, theta, M, V}`, `alpha^4 = mu omega^2 / EI`. Closed form through [`krylov`]; at
 /// `omega = 0` it is the exact static cubic.
 pub fn euler_bernoulli_field(
@@ -191,7 +192,7 @@ pub fn timoshenko_field(
         .exp()
 }
 
-/// Point matrix `P = I + D` (seed 000 eq. 6) of a lumped mass `m` in axial vibration
+/// Point matrix `P = I + D` (the couplings paper, eq. 6) of a lumped mass `m` in axial vibration
 /// (Fig. 18), or of a polar inertia in torsion (Fig. 19): `D = [[0, 0], [-omega^2 m, 0]]`.
 pub fn mass_point(m: f64, omega: f64) -> Matrix2<C64> {
     Matrix2::new(
@@ -224,7 +225,7 @@ pub fn ground_point(k: C64) -> Matrix2<C64> {
     )
 }
 
-/// Point matrix of a moment release with a lumped bending spring `K` (seed 000, Fig. 20):
+/// Point matrix of a moment release with a lumped bending spring `K` (the couplings paper, Fig. 20):
 /// `theta+ = theta- + M / K`, i.e. `D[theta, M] = 1/K`.
 pub fn hinge_point(k: C64) -> Matrix4<C64> {
     let mut p = Matrix4::identity();
