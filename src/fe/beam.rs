@@ -17,7 +17,7 @@
 //!   limit: Nelson & McVaugh, J. Eng. Ind. 98 (1976) 593-600). The integrals are evaluated by
 //!   5-point Gauss quadrature, which is exact for these degree-6 polynomials.
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::material::Material;
 use super::section::Section;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -57,9 +57,7 @@ fn check_length(length: f64) -> FeResult<()> {
     if length.is_finite() && length > 0.0 {
         Ok(())
     } else {
-        Err(FeError::InvalidInput(format!(
-            "beam length {length} must be finite and > 0"
-        )))
+        Err(FeError::InvalidInput(InputProblem::BeamLength { length }))
     }
 }
 
@@ -309,9 +307,9 @@ pub fn element_frame(
     let d = p2 - p1;
     let l = d.norm();
     if !(l.is_finite() && l > 0.0) {
-        return Err(FeError::InvalidInput(format!(
-            "element length {l} must be finite and > 0"
-        )));
+        return Err(FeError::InvalidInput(InputProblem::ElementLength {
+            length: l,
+        }));
     }
     let ex = d / l;
     let r = match reference {
@@ -322,9 +320,7 @@ pub fn element_frame(
     let ey = r.cross(&ex);
     let n = ey.norm();
     if !(n > 1e-9 * r.norm() && n.is_finite()) {
-        return Err(FeError::InvalidInput(
-            "reference vector is parallel to the element axis".into(),
-        ));
+        return Err(FeError::InvalidInput(InputProblem::ReferenceParallel));
     }
     let ey = ey / n;
     let ez = ex.cross(&ey);

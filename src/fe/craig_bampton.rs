@@ -16,7 +16,7 @@
 //! `f_{j+1} - f_j <= tol * f_j`.
 
 use super::eigen::{self, EigenOptions};
-use super::error::{FeError, FeResult};
+use super::error::{DofConflict, FeError, FeResult, InputProblem};
 use super::model::NodeRef;
 use super::reduced::{Basis, InterfaceNode, ReducedModel};
 use super::system::FeSystem;
@@ -141,20 +141,21 @@ fn interface_nodes(system: &FeSystem, interfaces: &[NodeRef]) -> FeResult<Vec<In
     for r in interfaces {
         let node = system.node_index(r)?;
         if out.iter().any(|i| i.node == node) {
-            return Err(FeError::DofConflict(format!(
-                "interface node {r} given twice"
-            )));
+            return Err(FeError::DofConflict(DofConflict::InterfaceTwice {
+                node: r.to_string(),
+            }));
         }
         let full_dofs = system.node_dofs(node).to_vec();
         if full_dofs.is_empty() {
-            return Err(FeError::DofConflict(format!(
-                "interface node {r} has no DOFs"
-            )));
+            return Err(FeError::DofConflict(DofConflict::InterfaceWithoutDofs {
+                node: r.to_string(),
+            }));
         }
         if let Some(&d) = full_dofs.iter().find(|&&d| system.fixed()[d]) {
-            return Err(FeError::DofConflict(format!(
-                "interface node {r}: DOF {d} is fixed in the system; interface DOFs must be free (apply supports to the reduced model instead)"
-            )));
+            return Err(FeError::DofConflict(DofConflict::InterfaceFixed {
+                node: r.to_string(),
+                dof: d,
+            }));
         }
         let nd = full_dofs.len();
         out.push(InterfaceNode {
@@ -178,15 +179,12 @@ pub fn reduce(
     options: &ReductionOptions,
 ) -> FeResult<ReducedModel> {
     if interfaces.is_empty() {
-        return Err(FeError::InvalidInput(
-            "Craig-Bampton needs at least one interface node".into(),
-        ));
+        return Err(FeError::InvalidInput(InputProblem::NoInterface));
     }
     if !(options.cluster_tolerance.is_finite() && options.cluster_tolerance >= 0.0) {
-        return Err(FeError::InvalidInput(format!(
-            "cluster tolerance {} must be finite and >= 0",
-            options.cluster_tolerance
-        )));
+        return Err(FeError::InvalidInput(InputProblem::ClusterTolerance {
+            tolerance: options.cluster_tolerance,
+        }));
     }
     let mut ifaces = interface_nodes(system, interfaces)?;
     let n = system.n_dofs();
@@ -237,9 +235,9 @@ pub fn reduce(
         ModeSelection::Count(c) => eigen::Want::Count(c.min(ni)),
         ModeSelection::CutoffHz(fc) => {
             if !(fc.is_finite() && fc > 0.0) {
-                return Err(FeError::InvalidInput(format!(
-                    "cut-off {fc} Hz must be > 0"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::Cutoff {
+                    cutoff_hz: fc,
+                }));
             }
             eigen::Want::Below(eigen::hz_to_lambda(fc))
         }
@@ -362,9 +360,9 @@ pub fn reduce(
         Damping::None => Mat::zeros(nr, nr),
         Damping::Modal(z) => {
             if !(z.is_finite() && z >= 0.0) {
-                return Err(FeError::InvalidInput(format!(
-                    "modal damping ratio {z} must be >= 0"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::ModalDamping {
+                    ratio: z,
+                }));
             }
             let mut c = Mat::zeros(nr, nr);
             for j in nb..nr {
@@ -375,9 +373,10 @@ pub fn reduce(
         }
         Damping::Rayleigh { alpha, beta } => {
             if !(alpha.is_finite() && beta.is_finite() && alpha >= 0.0 && beta >= 0.0) {
-                return Err(FeError::InvalidInput(
-                    "Rayleigh coefficients must be >= 0".into(),
-                ));
+                return Err(FeError::InvalidInput(InputProblem::RayleighDamping {
+                    alpha,
+                    beta,
+                }));
             }
             Mat::from_fn(nr, nr, |i, j| {
                 alpha * mass[(i, j)] + beta * stiffness[(i, j)]

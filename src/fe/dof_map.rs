@@ -1,7 +1,7 @@
 //! Node/DOF map text format of the Matrix Market exchange (see [`super::matrix_market`]):
 //! `node <id> <x> <y> <z> [name]` lines, then one `<id> <dof>` (or `modal`) line per matrix row.
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::matrix_market::{perr, read_text, write_text};
 use super::system::{DofId, FeNode, FeSystem};
 use std::fmt::Write as _;
@@ -147,9 +147,9 @@ pub(crate) fn write_map(path: &Path, nodes: &[FeNode], rows: &[Option<DofId>]) -
         if let Some(name) = &n.name
             && (name.chars().any(char::is_whitespace) || name.contains(['%', '#']))
         {
-            return Err(FeError::InvalidInput(format!(
-                "node name '{name}' contains white space or a comment character"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::NodeName {
+                name: name.clone(),
+            }));
         }
         if let Some(p) = n.position {
             let _ = write!(t, "node {} {:e} {:e} {:e}", n.id, p[0], p[1], p[2]);

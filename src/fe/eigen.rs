@@ -8,7 +8,7 @@ pub use crate::math::eigen::{
 };
 pub(crate) use crate::math::eigen::{Want, lowest_split, sturm_count};
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::system::FeSystem;
 use crate::math::eigen::lowest;
 use crate::math::sparse;
@@ -44,7 +44,7 @@ impl Modes {
 pub fn modes(system: &FeSystem, count: usize, options: &EigenOptions) -> FeResult<Modes> {
     let free = system.free_dofs();
     if free.is_empty() {
-        return Err(FeError::InvalidInput("every DOF is fixed".into()));
+        return Err(FeError::InvalidInput(InputProblem::AllFixed));
     }
     let map = sparse::index_map(system.n_dofs(), &free);
     let k = sparse::submatrix(system.k().as_ref(), &map, free.len(), &free)?;

@@ -6,7 +6,7 @@
 //! weight and inertia. Internal resultants use the positive-face convention: at end 1 the
 //! section force is -f_e[0..6], at end 2 +f_e[6..12].
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::section::Section;
 use super::system::{BeamRecovery, FeSystem};
 use nalgebra::SVector;
@@ -95,9 +95,9 @@ pub fn section_forces(
     }
     let n = system.n_dofs();
     if u.len() != n || acceleration.is_some_and(|a| a.len() != n) {
-        return Err(FeError::InvalidInput(format!(
-            "displacement/acceleration vectors must have {n} entries"
-        )));
+        return Err(FeError::InvalidInput(InputProblem::ResponseLength {
+            dofs: n,
+        }));
     }
     let g = system.gravity();
     let mut out = Vec::with_capacity(2 * system.beams.len());

@@ -3,7 +3,7 @@
 //! flange, propeller) that must be nodes.
 
 use super::beam::ShearModel;
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, ShaftLineProblem};
 use super::material::Material;
 use super::model::BeamModel;
 use super::section::Section;
@@ -43,20 +43,19 @@ pub struct ShaftLineSpec {
 impl ShaftLineSpec {
     /// Meshes the line into a [`BeamModel`] (no constraints, no point masses, no gravity).
     pub fn mesh(&self) -> FeResult<BeamModel> {
-        let err = |s: String| Err(FeError::InvalidLine(s));
+        let err = |p: ShaftLineProblem| Err(FeError::InvalidLine(p));
         if self.segments.is_empty() {
-            return err("no segments".into());
+            return err(ShaftLineProblem::NoSegments);
         }
         if !(self.max_element_length.is_finite() && self.max_element_length > 0.0) {
-            return err(format!(
-                "maximum element length {} must be finite and > 0",
-                self.max_element_length
-            ));
+            return err(ShaftLineProblem::ElementLength {
+                length: self.max_element_length,
+            });
         }
         let x_end = self.segments[self.segments.len() - 1].x_end;
         let dir = (x_end - self.x_start).signum();
         if !(x_end - self.x_start).is_finite() || dir == 0.0 {
-            return err("the line has zero or non-finite length".into());
+            return err(ShaftLineProblem::Length);
         }
         let total = (x_end - self.x_start).abs();
         let tol = 1e-9 * total;
@@ -68,13 +67,20 @@ impl ShaftLineSpec {
         for (i, sg) in self.segments.iter().enumerate() {
             let s = s_of(sg.x_end);
             if !(s.is_finite() && s > prev + tol) {
-                return err(format!(
-                    "segment {i}: station x = {} does not advance monotonically",
-                    sg.x_end
-                ));
+                return err(ShaftLineProblem::SegmentOrder {
+                    segment: i,
+                    x: sg.x_end,
+                });
             }
-            let sec = Section::hollow_circle(sg.outer, sg.inner)
-                .map_err(|e| FeError::InvalidLine(format!("segment {i}: {e}")))?;
+            let sec = Section::hollow_circle(sg.outer, sg.inner).map_err(|e| match e {
+                FeError::InvalidSection(problem) => {
+                    FeError::InvalidLine(ShaftLineProblem::Section {
+                        segment: i,
+                        problem,
+                    })
+                }
+                e => e,
+            })?;
             sections.push(sec);
             seg_ends.push(s);
             prev = s;
@@ -84,7 +90,10 @@ impl ShaftLineSpec {
         for (name, x) in &self.points {
             let s = s_of(*x);
             if !(s.is_finite() && s >= -tol && s <= total + tol) {
-                return err(format!("point '{name}' at x = {x} lies outside the line"));
+                return err(ShaftLineProblem::PointOutside {
+                    name: name.clone(),
+                    x: *x,
+                });
             }
             breaks.push((s.clamp(0.0, total), Some(name.as_str())));
         }
@@ -96,7 +105,10 @@ impl ShaftLineSpec {
                 Some(last) if (s - last.0).abs() <= tol => {
                     if let Some(n) = name {
                         if let Some(old) = last.1 {
-                            return err(format!("points '{old}' and '{n}' fall on the same node"));
+                            return err(ShaftLineProblem::SameNode {
+                                first: old.to_string(),
+                                second: n.to_string(),
+                            });
                         }
                         last.1 = Some(n);
                     }

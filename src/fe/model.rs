@@ -3,7 +3,7 @@
 //! matrices ([`FeSystem`]).
 
 use super::beam::{self, ShearModel};
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::material::Material;
 use super::section::Section;
 use super::system::{BeamRecovery, DofId, FeNode, FeSystem, Triplets};
@@ -166,9 +166,9 @@ impl BeamModel {
     /// Adds a node and returns its index. Errors on a non-finite position or a duplicate name.
     pub fn add_node(&mut self, position: [f64; 3], name: Option<&str>) -> FeResult<usize> {
         if position.iter().any(|v| !v.is_finite()) {
-            return Err(FeError::InvalidInput(format!(
-                "node position {position:?} is not finite"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::NodePosition {
+                position,
+            }));
         }
         if let Some(n) = name
             && self.node_index(&NodeRef::Name(n.to_owned())).is_ok()
@@ -240,9 +240,11 @@ impl BeamModel {
         let node = self.node_index(&node.into())?;
         for (what, v) in [("mass", mass), ("polar", polar), ("diametral", diametral)] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(FeError::InvalidInput(format!(
-                    "point mass at node {node}: {what} = {v} must be finite and >= 0"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::PointMass {
+                    node,
+                    what,
+                    value: v,
+                }));
             }
         }
         self.point_masses.push(PointMass {
@@ -272,17 +274,17 @@ impl BeamModel {
         let node = self.node_index(&node.into())?;
         let k = Matrix6::from_fn(|i, j| stiffness[i][j]);
         if k.iter().any(|v| !v.is_finite()) || (k - k.transpose()).norm() > 1e-12 * k.norm() {
-            return Err(FeError::InvalidInput(format!(
-                "spring at node {node}: stiffness must be finite and symmetric"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::SpringNotSymmetric {
+                node,
+            }));
         }
         if k.symmetric_eigenvalues()
             .iter()
             .any(|&l| l < -1e-12 * k.norm())
         {
-            return Err(FeError::InvalidInput(format!(
-                "spring at node {node}: stiffness must be positive semi-definite"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::SpringIndefinite {
+                node,
+            }));
         }
         self.springs.push(NodalSpring { node, stiffness });
         Ok(())
@@ -317,28 +319,81 @@ impl BeamModel {
     /// Validates the model and assembles the global sparse K, M, G (G per unit spin about
     /// `spin_axis`), the gravity load and the recovery data.
     pub fn assemble(&self) -> FeResult<FeSystem> {
+        let axis = self.check_globals()?;
+        let nn = self.nodes.len();
+        let n = DOF_PER_NODE * nn;
+        let (mut k, mut m, mut g) = (Triplets::new(n), Triplets::new(n), Triplets::new(n));
+        let beams = self.add_beams(axis, &mut k, &mut m, &mut g)?;
+        self.add_point_masses(axis, &mut m, &mut g)?;
+        self.add_springs(&mut k)?;
+        let nodes = self
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| FeNode {
+                id: i as i64,
+                name: n.name.clone(),
+                position: Some(n.position),
+            })
+            .collect();
+        let dofs = (0..n)
+            .map(|i| DofId {
+                node: i / DOF_PER_NODE,
+                dof: (i % DOF_PER_NODE) as u8,
+            })
+            .collect();
+        let fixed = (0..n)
+            .map(|i| self.fixed[i / DOF_PER_NODE].0[i % DOF_PER_NODE])
+            .collect();
+        FeSystem::from_parts(
+            k.build()?,
+            m.build()?,
+            Some(g.build()?),
+            nodes,
+            dofs,
+            fixed,
+            self.gravity,
+            beams,
+        )
+    }
+
+    /// Checks what applies to the whole model (nodes, fixed masks, spin axis, gravity);
+    /// returns the spin axis.
+    fn check_globals(&self) -> FeResult<Vector3<f64>> {
         let nn = self.nodes.len();
         if nn == 0 {
-            return Err(FeError::InvalidInput("model has no nodes".into()));
+            return Err(FeError::InvalidInput(InputProblem::NoNodes));
         }
         if self.fixed.len() != nn {
-            return Err(FeError::InvalidInput(format!(
-                "fixed has {} entries for {nn} nodes",
-                self.fixed.len()
-            )));
+            return Err(FeError::InvalidInput(InputProblem::FixedMasks {
+                masks: self.fixed.len(),
+                nodes: nn,
+            }));
         }
         let axis = Vector3::from(self.spin_axis);
         if !(axis.norm().is_finite() && (axis.norm() - 1.0).abs() < 1e-9) {
-            return Err(FeError::InvalidInput(format!(
-                "spin axis {:?} must be a unit vector",
-                self.spin_axis
-            )));
+            return Err(FeError::InvalidInput(InputProblem::SpinAxis {
+                axis: self.spin_axis,
+            }));
         }
         if self.gravity.iter().any(|g| !g.is_finite()) {
-            return Err(FeError::InvalidInput("gravity is not finite".into()));
+            return Err(FeError::InvalidInput(InputProblem::NotFinite {
+                what: "gravity",
+            }));
         }
-        let n = DOF_PER_NODE * nn;
-        let (mut k, mut m, mut g) = (Triplets::new(n), Triplets::new(n), Triplets::new(n));
+        Ok(axis)
+    }
+
+    /// Adds the beam elements to K, M and G (spin about `axis`); returns their recovery
+    /// data.
+    fn add_beams(
+        &self,
+        axis: Vector3<f64>,
+        k: &mut Triplets,
+        m: &mut Triplets,
+        g: &mut Triplets,
+    ) -> FeResult<Vec<BeamRecovery>> {
+        let nn = self.nodes.len();
         let mut beams = Vec::with_capacity(self.elements.len());
         for (ie, e) in self.elements.iter().enumerate() {
             let bad = |reason: String| FeError::InvalidElement {
@@ -389,6 +444,17 @@ impl BeamModel {
                 section: e.section,
             });
         }
+        Ok(beams)
+    }
+
+    /// Adds the point masses to M and their polar inertia's gyroscopic terms to G.
+    fn add_point_masses(
+        &self,
+        axis: Vector3<f64>,
+        m: &mut Triplets,
+        g: &mut Triplets,
+    ) -> FeResult<()> {
+        let nn = self.nodes.len();
         for p in &self.point_masses {
             if p.node >= nn {
                 return Err(FeError::UnknownNode(format!("#{} (point mass)", p.node)));
@@ -410,6 +476,12 @@ impl BeamModel {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Adds the nodal springs to K.
+    fn add_springs(&self, k: &mut Triplets) -> FeResult<()> {
+        let nn = self.nodes.len();
         for s in &self.springs {
             if s.node >= nn {
                 return Err(FeError::UnknownNode(format!("#{} (spring)", s.node)));
@@ -423,34 +495,6 @@ impl BeamModel {
                 }
             }
         }
-        let nodes = self
-            .nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| FeNode {
-                id: i as i64,
-                name: n.name.clone(),
-                position: Some(n.position),
-            })
-            .collect();
-        let dofs = (0..n)
-            .map(|i| DofId {
-                node: i / DOF_PER_NODE,
-                dof: (i % DOF_PER_NODE) as u8,
-            })
-            .collect();
-        let fixed = (0..n)
-            .map(|i| self.fixed[i / DOF_PER_NODE].0[i % DOF_PER_NODE])
-            .collect();
-        FeSystem::from_parts(
-            k.build()?,
-            m.build()?,
-            Some(g.build()?),
-            nodes,
-            dofs,
-            fixed,
-            self.gravity,
-            beams,
-        )
+        Ok(())
     }
 }

@@ -4,7 +4,7 @@
 
 use super::craig_bampton::ReductionWarning;
 use super::eigen;
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::forces::{self, SectionResult};
 use super::model::NodeRef;
 use super::system::FeSystem;
@@ -172,11 +172,10 @@ impl ReducedModel {
 
     fn check_len(&self, q: &[f64]) -> FeResult<()> {
         if q.len() != self.n() {
-            return Err(FeError::InvalidInput(format!(
-                "reduced vector has {} entries, model has {}",
-                q.len(),
-                self.n()
-            )));
+            return Err(FeError::InvalidInput(InputProblem::ReducedLength {
+                len: q.len(),
+                coordinates: self.n(),
+            }));
         }
         Ok(())
     }
@@ -253,9 +252,9 @@ impl ReducedModel {
         let mut is_fixed = vec![false; self.n()];
         for &f in fixed {
             if f >= self.n() {
-                return Err(FeError::InvalidInput(format!(
-                    "reduced coordinate {f} out of range"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::CoordinateRange {
+                    coordinate: f,
+                }));
             }
             is_fixed[f] = true;
         }

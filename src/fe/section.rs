@@ -4,7 +4,7 @@
 //! second moment of area about local y (bending in the local x-z plane), `iz` about local z
 //! (bending in the local x-y plane).
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, SectionProblem};
 use super::material::Material;
 use std::f64::consts::PI;
 
@@ -80,14 +80,15 @@ impl Section {
     /// Hollow circle with outer diameter `d_o` and inner diameter `d_i` (m), `0 <= d_i < d_o`.
     pub fn hollow_circle(d_o: f64, d_i: f64) -> FeResult<Self> {
         if !(d_o.is_finite() && d_o > 0.0) {
-            return Err(FeError::InvalidSection(format!(
-                "outer diameter {d_o} must be finite and > 0"
-            )));
+            return Err(FeError::InvalidSection(SectionProblem::OuterDiameter {
+                outer: d_o,
+            }));
         }
         if !(d_i.is_finite() && d_i >= 0.0 && d_i < d_o) {
-            return Err(FeError::InvalidSection(format!(
-                "inner diameter {d_i} must satisfy 0 <= d_i < d_o = {d_o}"
-            )));
+            return Err(FeError::InvalidSection(SectionProblem::InnerDiameter {
+                inner: d_i,
+                outer: d_o,
+            }));
         }
         let (ro, ri) = (0.5 * d_o, 0.5 * d_i);
         let area = PI * (ro * ro - ri * ri);
@@ -122,9 +123,10 @@ impl Section {
         ];
         for (name, v) in all {
             if !(v.is_finite() && v > 0.0) {
-                return Err(FeError::InvalidSection(format!(
-                    "{name} = {v} must be finite and > 0"
-                )));
+                return Err(FeError::InvalidSection(SectionProblem::Property {
+                    property: name,
+                    value: v,
+                }));
             }
         }
         Ok(Self {
@@ -200,9 +202,10 @@ impl Section {
         if k.is_finite() && k > 0.0 {
             Ok((k, k))
         } else {
-            Err(FeError::InvalidSection(format!(
-                "Cowper shear coefficient {k} invalid for Poisson's ratio {nu} (E/G inconsistent?)"
-            )))
+            Err(FeError::InvalidSection(SectionProblem::ShearCoefficient {
+                coefficient: k,
+                poisson: nu,
+            }))
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Linear static solution K u = f with fixed (optionally prescribed) DOFs, and the
 //! reactions at the fixed DOFs.
 
-use super::error::{FeError, FeResult};
+use super::error::{DofConflict, FeError, FeResult, InputProblem};
 use super::system::FeSystem;
 use crate::math::sparse::{self, Ldlt};
 use faer::Mat;
@@ -36,25 +36,25 @@ pub fn solve_static(
 ) -> FeResult<StaticSolution> {
     let n = system.n_dofs();
     if load.len() != n {
-        return Err(FeError::InvalidInput(format!(
-            "load vector has {} entries, system has {n} DOFs",
-            load.len()
-        )));
+        return Err(FeError::InvalidInput(InputProblem::LoadLength {
+            len: load.len(),
+            dofs: n,
+        }));
     }
     if load.iter().any(|v| !v.is_finite()) {
-        return Err(FeError::InvalidInput("load vector is not finite".into()));
+        return Err(FeError::InvalidInput(InputProblem::NotFinite {
+            what: "load vector",
+        }));
     }
     let mut u = vec![0.0; n];
     for &(i, v) in prescribed {
         if i >= n || !system.fixed()[i] {
-            return Err(FeError::DofConflict(format!(
-                "prescribed DOF {i} is not a fixed DOF of the system"
-            )));
+            return Err(FeError::DofConflict(DofConflict::PrescribedFree { dof: i }));
         }
         if !v.is_finite() {
-            return Err(FeError::InvalidInput(format!(
-                "prescribed value at DOF {i} is not finite"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::PrescribedValue {
+                dof: i,
+            }));
         }
         u[i] = v;
     }

@@ -5,7 +5,7 @@
 //! [`BeamModel`]: super::model::BeamModel
 
 use super::beam::Mat12;
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::model::{DofMask, NodeRef};
 use super::section::Section;
 use crate::math::sparse::{self, Sparse, SparseError};
@@ -258,7 +258,9 @@ impl FeSystem {
     /// Sets the gravity acceleration (m/s^2) used by [`Self::gravity_load`].
     pub fn set_gravity(&mut self, g: [f64; 3]) -> FeResult<()> {
         if g.iter().any(|v| !v.is_finite()) {
-            return Err(FeError::InvalidInput("gravity is not finite".into()));
+            return Err(FeError::InvalidInput(InputProblem::NotFinite {
+                what: "gravity",
+            }));
         }
         self.gravity = g;
         Ok(())

@@ -10,7 +10,7 @@
 //! classifies the mode (|ratio| < 1e-6, or lateral motion below 1e-10 of the mode's
 //! squared norm: no whirl, i.e. axial or torsional).
 
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::reduced::ReducedModel;
 use super::system::FeSystem;
 use crate::math::EigenError;
@@ -56,12 +56,12 @@ pub fn whirl_dense(
 ) -> FeResult<Vec<Whirl>> {
     let n = m.nrows();
     if [c, g, k].iter().any(|a| a.nrows() != n || a.ncols() != n) || m.ncols() != n {
-        return Err(FeError::InvalidInput(
-            "M, C, G, K must be square and of one size".into(),
-        ));
+        return Err(FeError::InvalidInput(InputProblem::WhirlShapes));
     }
     if !omega.is_finite() {
-        return Err(FeError::InvalidInput("spin speed is not finite".into()));
+        return Err(FeError::InvalidInput(InputProblem::NotFinite {
+            what: "spin speed",
+        }));
     }
     let lu = m.partial_piv_lu();
     let minv_k = faer::linalg::solvers::Solve::solve(&lu, k);
@@ -132,10 +132,9 @@ pub fn whirl_dense(
 pub fn whirl(system: &FeSystem, omega: f64) -> FeResult<Vec<Whirl>> {
     let free = system.free_dofs();
     if free.len() > 2000 {
-        return Err(FeError::InvalidInput(format!(
-            "{} free DOFs: the dense whirl solver is for small or reduced models",
-            free.len()
-        )));
+        return Err(FeError::InvalidInput(InputProblem::WhirlSize {
+            free: free.len(),
+        }));
     }
     let map = sparse::index_map(system.n_dofs(), &free);
     let sub = |a: &sparse::Sparse| sparse::submatrix_dense(a.as_ref(), &map, free.len(), &free);
@@ -163,9 +162,9 @@ impl ReducedModel {
         let mut is_fixed = vec![false; self.n()];
         for &f in fixed {
             if f >= self.n() {
-                return Err(FeError::InvalidInput(format!(
-                    "reduced coordinate {f} out of range"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::CoordinateRange {
+                    coordinate: f,
+                }));
             }
             is_fixed[f] = true;
         }
