@@ -187,160 +187,37 @@ pub fn reduce(
         }));
     }
     let mut ifaces = interface_nodes(system, interfaces)?;
-    let n = system.n_dofs();
-    let boundary: Vec<usize> = ifaces
-        .iter()
-        .flat_map(|i| i.full_dofs.iter().copied())
-        .collect();
-    let nb = boundary.len();
-    let mut is_b = vec![false; n];
-    boundary.iter().for_each(|&b| is_b[b] = true);
-    let interior: Vec<usize> = (0..n).filter(|&d| !system.fixed()[d] && !is_b[d]).collect();
-    let ni = interior.len();
-    let imap = sparse::index_map(n, &interior);
-    let kii = sparse::submatrix(system.k().as_ref(), &imap, ni, &interior)?;
-    let mii = sparse::submatrix(system.m().as_ref(), &imap, ni, &interior)?;
+    let part = Partition::of(system, &ifaces)?;
+    let (n, nb) = (system.n_dofs(), part.boundary.len());
     let mut warnings = Vec::new();
-
-    // K_ii must be positive definite: the boundary has to remove every rigid-body mode
-    let singular = |j: usize| {
-        let d = system.dofs()[interior[j]];
-        FeError::SingularInterior {
-            dof: interior[j],
-            node: d.node,
-            local: d.dof as usize,
-        }
-    };
-    let kfac = if ni > 0 {
-        Some(
-            Ldlt::positive_definite(kii.as_ref()).map_err(|e| match e.pivot_index() {
-                Some(j) => singular(j),
-                None => e.into(),
-            })?,
-        )
-    } else {
-        None
-    };
+    let kfac = part.interior_factor(system)?;
 
     // static constraint modes Phi_c = -K_ii^-1 K_ib
-    let mut phi_c = sparse::submatrix_dense(system.k().as_ref(), &imap, ni, &boundary);
+    let mut phi_c = sparse::submatrix_dense(
+        system.k().as_ref(),
+        &part.imap,
+        part.interior.len(),
+        &part.boundary,
+    );
     if let Some(f) = &kfac {
         f.solve_in_place(phi_c.as_mut());
     }
     phi_c *= faer::Scale(-1.0);
 
-    // fixed-interface modes, solved per decoupled part of the interior (the spans between
-    // interface nodes of a line are independent once the interface is fixed)
-    let want = match options.selection {
-        ModeSelection::Count(c) => eigen::Want::Count(c.min(ni)),
-        ModeSelection::CutoffHz(fc) => {
-            if !(fc.is_finite() && fc > 0.0) {
-                return Err(FeError::InvalidInput(InputProblem::Cutoff {
-                    cutoff_hz: fc,
-                }));
-            }
-            eigen::Want::Below(eigen::hz_to_lambda(fc))
-        }
-    };
-    let tol = options.cluster_tolerance;
-    let closing = matches!(options.selection, ModeSelection::CutoffHz(_)) || options.close_clusters;
-    let mut extra = 4usize;
-    let (lam, phi_all, keep) = loop {
-        let (lam, phi, wanted) = if ni > 0 {
-            eigen::lowest_split(kii.as_ref(), mii.as_ref(), want, extra, &options.eigen)?
-        } else {
-            (Vec::new(), Mat::zeros(0, 0), 0)
-        };
-        let f: Vec<f64> = lam.iter().map(|&l| eigen::lambda_to_hz(l)).collect();
-        let mut cut = wanted;
-        while cut > 0 && cut < f.len() && f[cut] - f[cut - 1] <= tol * f[cut - 1].abs() {
-            cut += 1;
-        }
-        if cut == f.len() && f.len() < ni && cut > wanted {
-            // the cluster may continue beyond what was computed
-            extra *= 4;
-            continue;
-        }
-        if let ModeSelection::CutoffHz(fc) = options.selection
-            && wanted == 0
-        {
-            warnings.push(ReductionWarning::NoModesBelowCutoff { cutoff_hz: fc });
-        }
-        if cut > wanted {
-            if closing {
-                warnings.push(ReductionWarning::ClusterClosed {
-                    requested: wanted,
-                    kept: cut,
-                });
-            } else {
-                warnings.push(ReductionWarning::ClusterSplit {
-                    kept: wanted,
-                    last_kept_hz: f[wanted - 1],
-                    first_dropped_hz: f[wanted],
-                    count_to_close: cut,
-                });
-                cut = wanted;
-            }
-        }
-        break (lam, phi, cut);
-    };
-    let nm = keep;
+    let (lam, phi_all, nm) = part.fixed_interface_modes(options, &mut warnings)?;
     let phi_n = phi_all.subcols(0, nm).to_owned();
     let fixed_interface_hz: Vec<f64> = lam[..nm].iter().map(|&l| eigen::lambda_to_hz(l)).collect();
     let next_fixed_interface_hz = lam.get(nm).map(|&l| eigen::lambda_to_hz(l));
 
-    // acceleration correction vectors (x, y, z)
-    let mut corr: Vec<faer::Col<f64>> = Vec::new();
-    if options.gravity_correction {
-        for dir in 0..3 {
-            let mut e = [0.0; 3];
-            e[dir] = 1.0;
-            let fa = system.load_of_acceleration(e);
-            let fi = Mat::from_fn(ni, 1, |r, _| fa[interior[r]]);
-            let Some(f) = &kfac else { break };
-            let x = f.solve(fi.as_ref());
-            let m_norm = |y: faer::ColRef<'_, f64>| {
-                let my = sparse::spmm(mii.as_ref(), y.as_mat());
-                (y.transpose() * my.col(0)).max(0.0).sqrt()
-            };
-            let norm0 = m_norm(x.col(0));
-            let mut y = x.col(0).to_owned();
-            for _ in 0..2 {
-                let my = sparse::spmm(mii.as_ref(), y.as_mat());
-                let c = phi_n.transpose() * my.col(0);
-                y -= &phi_n * &c;
-                for z in &corr {
-                    let c = z.transpose() * my.col(0);
-                    y -= c * z;
-                }
-            }
-            let nrm = m_norm(y.as_ref());
-            if norm0 > 0.0 && nrm > 1e-8 * norm0 {
-                corr.push(y * (1.0 / nrm));
-            } else {
-                warnings.push(ReductionWarning::CorrectionSkipped { direction: dir });
-            }
-        }
-    }
+    let corr = if options.gravity_correction {
+        part.correction_vectors(system, kfac.as_ref(), &phi_n, &mut warnings)
+    } else {
+        Vec::new()
+    };
     let nc = corr.len();
 
-    // Psi over all DOFs (fixed rows stay zero)
     let nr = nb + nm + nc;
-    let mut psi = Mat::<f64>::zeros(n, nr);
-    for (c, &b) in boundary.iter().enumerate() {
-        psi[(b, c)] = 1.0;
-    }
-    for (r, &g) in interior.iter().enumerate() {
-        for c in 0..nb {
-            psi[(g, c)] = phi_c[(r, c)];
-        }
-        for c in 0..nm {
-            psi[(g, nb + c)] = phi_n[(r, c)];
-        }
-        for (c, y) in corr.iter().enumerate() {
-            psi[(g, nb + nm + c)] = y[r];
-        }
-    }
+    let mut psi = part.basis(n, &phi_c, &phi_n, &corr);
     let project = |a: &sparse::Sparse, sign: f64| -> Mat<f64> {
         let ap = sparse::spmm(a.as_ref(), psi.as_ref());
         let r = psi.transpose() * &ap;
@@ -356,33 +233,7 @@ pub fn reduce(
     let mut gravity_load: Vec<f64> = (0..nr)
         .map(|c| (0..n).map(|r| psi[(r, c)] * fg[r]).sum())
         .collect();
-    let mut damping = match options.damping {
-        Damping::None => Mat::zeros(nr, nr),
-        Damping::Modal(z) => {
-            if !(z.is_finite() && z >= 0.0) {
-                return Err(FeError::InvalidInput(InputProblem::ModalDamping {
-                    ratio: z,
-                }));
-            }
-            let mut c = Mat::zeros(nr, nr);
-            for j in nb..nr {
-                let w = (stiffness[(j, j)] / mass[(j, j)]).max(0.0).sqrt();
-                c[(j, j)] = 2.0 * z * w * mass[(j, j)];
-            }
-            c
-        }
-        Damping::Rayleigh { alpha, beta } => {
-            if !(alpha.is_finite() && beta.is_finite() && alpha >= 0.0 && beta >= 0.0) {
-                return Err(FeError::InvalidInput(InputProblem::RayleighDamping {
-                    alpha,
-                    beta,
-                }));
-            }
-            Mat::from_fn(nr, nr, |i, j| {
-                alpha * mass[(i, j)] + beta * stiffness[(i, j)]
-            })
-        }
-    };
+    let mut damping = reduced_damping(options.damping, &mass, &stiffness, nb)?;
     let mut basis = Basis::CraigBampton;
     if options.orthonormalize {
         let (_, x) = eigen::dense_generalized(stiffness.as_ref(), mass.as_ref())?;
@@ -420,5 +271,244 @@ pub fn reduce(
         positions: system.positions(),
         system: Some(Box::new(system.clone())),
         warnings,
+    })
+}
+
+/// The boundary (every DOF of the interface nodes) and interior (the other free DOFs) of a
+/// reduction, with the interior stiffness and mass.
+struct Partition {
+    boundary: Vec<usize>,
+    interior: Vec<usize>,
+    /// interior index of each system DOF (`usize::MAX` outside the interior)
+    imap: Vec<usize>,
+    kii: sparse::Sparse,
+    mii: sparse::Sparse,
+}
+
+impl Partition {
+    fn of(system: &FeSystem, ifaces: &[InterfaceNode]) -> FeResult<Self> {
+        let n = system.n_dofs();
+        let boundary: Vec<usize> = ifaces
+            .iter()
+            .flat_map(|i| i.full_dofs.iter().copied())
+            .collect();
+        let mut is_b = vec![false; n];
+        boundary.iter().for_each(|&b| is_b[b] = true);
+        let interior: Vec<usize> = (0..n).filter(|&d| !system.fixed()[d] && !is_b[d]).collect();
+        let ni = interior.len();
+        let imap = sparse::index_map(n, &interior);
+        let kii = sparse::submatrix(system.k().as_ref(), &imap, ni, &interior)?;
+        let mii = sparse::submatrix(system.m().as_ref(), &imap, ni, &interior)?;
+        Ok(Self {
+            boundary,
+            interior,
+            imap,
+            kii,
+            mii,
+        })
+    }
+
+    /// The LDL^T of K_ii (`None` without interior), which must be positive definite: the
+    /// boundary has to remove every rigid-body mode.
+    fn interior_factor(&self, system: &FeSystem) -> FeResult<Option<Ldlt>> {
+        if self.interior.is_empty() {
+            return Ok(None);
+        }
+        let singular = |j: usize| {
+            let d = system.dofs()[self.interior[j]];
+            FeError::SingularInterior {
+                dof: self.interior[j],
+                node: d.node,
+                local: d.dof as usize,
+            }
+        };
+        Ldlt::positive_definite(self.kii.as_ref())
+            .map(Some)
+            .map_err(|e| match e.pivot_index() {
+                Some(j) => singular(j),
+                None => e.into(),
+            })
+    }
+
+    /// The fixed-interface modes, solved per decoupled part of the interior (the spans
+    /// between interface nodes of a line are independent once the interface is fixed):
+    /// `(lambda, shapes, number kept)`, the selection extended or cut to respect clusters.
+    fn fixed_interface_modes(
+        &self,
+        options: &ReductionOptions,
+        warnings: &mut Vec<ReductionWarning>,
+    ) -> FeResult<(Vec<f64>, Mat<f64>, usize)> {
+        let ni = self.interior.len();
+        let want = match options.selection {
+            ModeSelection::Count(c) => eigen::Want::Count(c.min(ni)),
+            ModeSelection::CutoffHz(fc) => {
+                if !(fc.is_finite() && fc > 0.0) {
+                    return Err(FeError::InvalidInput(InputProblem::Cutoff {
+                        cutoff_hz: fc,
+                    }));
+                }
+                eigen::Want::Below(eigen::hz_to_lambda(fc))
+            }
+        };
+        let tol = options.cluster_tolerance;
+        let closing =
+            matches!(options.selection, ModeSelection::CutoffHz(_)) || options.close_clusters;
+        let mut extra = 4usize;
+        loop {
+            let (lam, phi, wanted) = if ni > 0 {
+                eigen::lowest_split(
+                    self.kii.as_ref(),
+                    self.mii.as_ref(),
+                    want,
+                    extra,
+                    &options.eigen,
+                )?
+            } else {
+                (Vec::new(), Mat::zeros(0, 0), 0)
+            };
+            let f: Vec<f64> = lam.iter().map(|&l| eigen::lambda_to_hz(l)).collect();
+            let mut cut = wanted;
+            while cut > 0 && cut < f.len() && f[cut] - f[cut - 1] <= tol * f[cut - 1].abs() {
+                cut += 1;
+            }
+            if cut == f.len() && f.len() < ni && cut > wanted {
+                // the cluster may continue beyond what was computed
+                extra *= 4;
+                continue;
+            }
+            if let ModeSelection::CutoffHz(fc) = options.selection
+                && wanted == 0
+            {
+                warnings.push(ReductionWarning::NoModesBelowCutoff { cutoff_hz: fc });
+            }
+            if cut > wanted {
+                if closing {
+                    warnings.push(ReductionWarning::ClusterClosed {
+                        requested: wanted,
+                        kept: cut,
+                    });
+                } else {
+                    warnings.push(ReductionWarning::ClusterSplit {
+                        kept: wanted,
+                        last_kept_hz: f[wanted - 1],
+                        first_dropped_hz: f[wanted],
+                        count_to_close: cut,
+                    });
+                    cut = wanted;
+                }
+            }
+            return Ok((lam, phi, cut));
+        }
+    }
+
+    /// Acceleration correction vectors (x, y, z): the interior static responses to unit
+    /// rigid accelerations, M-orthonormalised against the kept modes `phi_n` and each
+    /// other; a direction already represented is skipped with a warning.
+    fn correction_vectors(
+        &self,
+        system: &FeSystem,
+        kfac: Option<&Ldlt>,
+        phi_n: &Mat<f64>,
+        warnings: &mut Vec<ReductionWarning>,
+    ) -> Vec<faer::Col<f64>> {
+        let ni = self.interior.len();
+        let mut corr: Vec<faer::Col<f64>> = Vec::new();
+        for dir in 0..3 {
+            let mut e = [0.0; 3];
+            e[dir] = 1.0;
+            let fa = system.load_of_acceleration(e);
+            let fi = Mat::from_fn(ni, 1, |r, _| fa[self.interior[r]]);
+            let Some(f) = kfac else { break };
+            let x = f.solve(fi.as_ref());
+            let m_norm = |y: faer::ColRef<'_, f64>| {
+                let my = sparse::spmm(self.mii.as_ref(), y.as_mat());
+                (y.transpose() * my.col(0)).max(0.0).sqrt()
+            };
+            let norm0 = m_norm(x.col(0));
+            let mut y = x.col(0).to_owned();
+            for _ in 0..2 {
+                let my = sparse::spmm(self.mii.as_ref(), y.as_mat());
+                let c = phi_n.transpose() * my.col(0);
+                y -= phi_n * &c;
+                for z in &corr {
+                    let c = z.transpose() * my.col(0);
+                    y -= c * z;
+                }
+            }
+            let nrm = m_norm(y.as_ref());
+            if norm0 > 0.0 && nrm > 1e-8 * norm0 {
+                corr.push(y * (1.0 / nrm));
+            } else {
+                warnings.push(ReductionWarning::CorrectionSkipped { direction: dir });
+            }
+        }
+        corr
+    }
+
+    /// Psi over all `n` DOFs (fixed rows stay zero): the boundary identity, the constraint
+    /// modes, the fixed-interface modes and the correction vectors.
+    fn basis(
+        &self,
+        n: usize,
+        phi_c: &Mat<f64>,
+        phi_n: &Mat<f64>,
+        corr: &[faer::Col<f64>],
+    ) -> Mat<f64> {
+        let (nb, nm) = (self.boundary.len(), phi_n.ncols());
+        let nr = nb + nm + corr.len();
+        let mut psi = Mat::<f64>::zeros(n, nr);
+        for (c, &b) in self.boundary.iter().enumerate() {
+            psi[(b, c)] = 1.0;
+        }
+        for (r, &g) in self.interior.iter().enumerate() {
+            for c in 0..nb {
+                psi[(g, c)] = phi_c[(r, c)];
+            }
+            for c in 0..nm {
+                psi[(g, nb + c)] = phi_n[(r, c)];
+            }
+            for (c, y) in corr.iter().enumerate() {
+                psi[(g, nb + nm + c)] = y[r];
+            }
+        }
+        psi
+    }
+}
+
+/// The reduced damping matrix: none, modal on the coordinates beyond the `nb` boundary
+/// ones (with their Rayleigh-quotient frequency), or Rayleigh.
+fn reduced_damping(
+    damping: Damping,
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+    nb: usize,
+) -> FeResult<Mat<f64>> {
+    let nr = mass.nrows();
+    Ok(match damping {
+        Damping::None => Mat::zeros(nr, nr),
+        Damping::Modal(z) => {
+            if !(z.is_finite() && z >= 0.0) {
+                return Err(FeError::InvalidInput(InputProblem::ModalDamping {
+                    ratio: z,
+                }));
+            }
+            let mut c = Mat::zeros(nr, nr);
+            for j in nb..nr {
+                let w = (stiffness[(j, j)] / mass[(j, j)]).max(0.0).sqrt();
+                c[(j, j)] = 2.0 * z * w * mass[(j, j)];
+            }
+            c
+        }
+        Damping::Rayleigh { alpha, beta } => {
+            if !(alpha.is_finite() && beta.is_finite() && alpha >= 0.0 && beta >= 0.0) {
+                return Err(FeError::InvalidInput(InputProblem::RayleighDamping {
+                    alpha,
+                    beta,
+                }));
+            }
+            Mat::from_fn(nr, nr, |i, j| {
+                alpha * mass[(i, j)] + beta * stiffness[(i, j)]
+            })
+        }
     })
 }

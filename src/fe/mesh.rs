@@ -97,25 +97,7 @@ impl ShaftLineSpec {
             }
             breaks.push((s.clamp(0.0, total), Some(name.as_str())));
         }
-        breaks.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // merge coincident breakpoints, keeping names (one name per node)
-        let mut merged: Vec<(f64, Option<&str>)> = Vec::new();
-        for (s, name) in breaks {
-            match merged.last_mut() {
-                Some(last) if (s - last.0).abs() <= tol => {
-                    if let Some(n) = name {
-                        if let Some(old) = last.1 {
-                            return err(ShaftLineProblem::SameNode {
-                                first: old.to_string(),
-                                second: n.to_string(),
-                            });
-                        }
-                        last.1 = Some(n);
-                    }
-                }
-                _ => merged.push((s, name)),
-            }
-        }
+        let merged = merge_breaks(breaks, tol)?;
         let mut model = BeamModel::new();
         let x_at = |s: f64| self.x_start + dir * s;
         let mut prev_node = model.add_node([x_at(0.0), 0.0, 0.0], merged[0].1)?;
@@ -146,4 +128,31 @@ impl ShaftLineSpec {
         }
         Ok(model)
     }
+}
+
+/// Sorts the breakpoints `(s, name)` along the line and merges those within `tol`, keeping
+/// their names (one name per node).
+fn merge_breaks(
+    mut breaks: Vec<(f64, Option<&str>)>,
+    tol: f64,
+) -> FeResult<Vec<(f64, Option<&str>)>> {
+    breaks.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut merged: Vec<(f64, Option<&str>)> = Vec::new();
+    for (s, name) in breaks {
+        match merged.last_mut() {
+            Some(last) if (s - last.0).abs() <= tol => {
+                if let Some(n) = name {
+                    if let Some(old) = last.1 {
+                        return Err(FeError::InvalidLine(ShaftLineProblem::SameNode {
+                            first: old.to_string(),
+                            second: n.to_string(),
+                        }));
+                    }
+                    last.1 = Some(n);
+                }
+            }
+            _ => merged.push((s, name)),
+        }
+    }
+    Ok(merged)
 }
