@@ -30,7 +30,7 @@ pub enum FeError {
         /// Second node index.
         node2: usize,
         /// What is wrong.
-        reason: String,
+        reason: ElementProblem,
     },
     /// A node index or name does not exist in the model.
     #[error("unknown node {0}")]
@@ -404,4 +404,17 @@ pub enum InputProblem {
         /// stiffness-proportional coefficient (s)
         beta: f64,
     },
+}
+
+/// What is wrong with a beam element.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ElementProblem {
+    /// Both ends on one node.
+    #[error("both ends on the same node")]
+    SameNode,
+    /// Its frame or its matrices cannot be formed (zero length, a reference vector along
+    /// its axis, an invalid section or shear coefficient).
+    #[error(transparent)]
+    Beam(Box<FeError>),
 }

@@ -56,7 +56,9 @@ pub mod whirl;
 pub use beam::{ShearModel, beam_local_gyroscopic, beam_local_mass, beam_local_stiffness};
 pub use craig_bampton::{Damping, ModeSelection, ReductionOptions, ReductionWarning, reduce};
 pub use eigen::{EigenMethod, EigenOptions, Modes, count_below, hz_to_lambda, lambda_to_hz, modes};
-pub use error::{DofConflict, FeError, FeResult, InputProblem, SectionProblem, ShaftLineProblem};
+pub use error::{
+    DofConflict, ElementProblem, FeError, FeResult, InputProblem, SectionProblem, ShaftLineProblem,
+};
 pub use forces::{SectionForces, SectionResult, Stresses, section_forces};
 pub use material::Material;
 pub use mesh::{Segment, ShaftLineSpec};

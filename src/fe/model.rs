@@ -3,7 +3,7 @@
 //! matrices ([`FeSystem`]).
 
 use super::beam::{self, ShearModel};
-use super::error::{FeError, FeResult, InputProblem};
+use super::error::{ElementProblem, FeError, FeResult, InputProblem};
 use super::material::Material;
 use super::section::Section;
 use super::system::{BeamRecovery, DofId, FeNode, FeSystem, Triplets};
@@ -396,7 +396,7 @@ impl BeamModel {
         let nn = self.nodes.len();
         let mut beams = Vec::with_capacity(self.elements.len());
         for (ie, e) in self.elements.iter().enumerate() {
-            let bad = |reason: String| FeError::InvalidElement {
+            let bad = |reason: ElementProblem| FeError::InvalidElement {
                 element: ie,
                 node1: e.node1,
                 node2: e.node2,
@@ -409,20 +409,20 @@ impl BeamModel {
                 )));
             }
             if e.node1 == e.node2 {
-                return Err(bad("both ends on the same node".into()));
+                return Err(bad(ElementProblem::SameNode));
             }
             let (p1, p2) = (
                 Vector3::from(self.nodes[e.node1].position),
                 Vector3::from(self.nodes[e.node2].position),
             );
             let (l, r) = beam::element_frame(&p1, &p2, e.reference.map(Vector3::from))
-                .map_err(|err| bad(err.to_string()))?;
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
             let kl = beam::try_beam_local_stiffness(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(err.to_string()))?;
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
             let ml = beam::beam_local_mass(l, &e.section, &e.material, e.shear, e.rotary_inertia)
-                .map_err(|err| bad(err.to_string()))?;
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
             let gl = beam::beam_local_gyroscopic(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(err.to_string()))?;
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
             // spin about `axis` is a spin (axis . e_x) Omega about the element's local x
             let spin = axis.dot(&r.row(0).transpose());
             let dofs: [usize; 12] = std::array::from_fn(|i| {
