@@ -16,7 +16,7 @@ pub const STANDARD_GRAVITY: f64 = 9.81;
 /// `name`'s beam line: its segments at their global X stations (one material), its supports
 /// as rigid bearings with zero offsets, its point masses and the bodies attached only to it
 /// (a propeller) as weights; interfaces to the rest of the train carry no lateral load (the
-/// line-alone convention, as in [`line_chain`]). Gravity is the scenario's magnitude, or
+/// line-alone convention, as in [`line_chain`](super::line_chain)). Gravity is the scenario's magnitude, or
 /// [`STANDARD_GRAVITY`] when the scenario has none. For the reference gearbox scenarios
 /// this is [`crate::analyses::alignment::reference_line`].
 pub fn alignment_line(

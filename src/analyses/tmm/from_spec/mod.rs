@@ -3,19 +3,20 @@
 //! body's beam line ([`line_chain`], in `line`) and the alignment models of either
 //! ([`alignment_line`], [`quill_alignment_line`], in `alignment`).
 //!
-//! How a [`ModelSpec`] maps to a chain (the couplings paper, "Transfer Matrices": lumped
-//! inertias joined by in-line springs, Fig. 19):
+//! How a [`ModelSpec`](crate::spec::ModelSpec) maps to a chain (the couplings paper,
+//! "Transfer Matrices": lumped inertias joined by in-line springs, Fig. 19):
 //! - **Stations** are the bodies, grouped where they are joined rigidly (fixed joints and
-//!   flange couplings, the couplings paper, Fig. 21: a flange transmits everything). A station's
-//!   inertia is the sum of its bodies' polar inertias about the global X axis through each
-//!   centre of mass (the shaft line runs along X, as in every reference model).
+//!   flange couplings, the couplings paper, Fig. 21: a flange transmits everything). A
+//!   station's inertia is the sum of its bodies' polar inertias about the global X axis
+//!   through each centre of mass (the shaft line runs along X, as in every reference
+//!   model).
 //! - **In-line springs** between stations: quill shafts (`G Ip / L`, damping `beta G Ip / L`
 //!   from the stiffness-proportional damping time; massless, as in the multibody model,
 //!   unless `split_mass`, then a distributed shaft field carrying the tube's inertia),
 //!   torsional springs, bushings without a free spin about x (their `rx` entries), and every
 //!   coupling except a flange with its torsion at rest
-//!   ([`CouplingKindSpec::torsion_at_rest`]: a fluid coupling's tables at speed 0, a gear
-//!   coupling's backlash ignored).
+//!   ([`CouplingKindSpec::torsion_at_rest`](crate::spec::CouplingKindSpec::torsion_at_rest):
+//!   a fluid coupling's tables at speed 0, a gear coupling's backlash ignored).
 //! - **To ground**: a prescribed speed holds the angle of its body in a linear vibration
 //!   analysis (a rigid support, reference-uuv.md "Torsional model": "a prescribed speed
 //!   fixes the angle history of that section"), as does a fixed joint to ground; springs to
