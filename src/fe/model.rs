@@ -3,7 +3,7 @@
 //! matrices ([`FeSystem`]).
 
 use super::beam::{self, ShearModel};
-use super::error::{FeError, FeResult};
+use super::error::{ElementProblem, FeError, FeResult, InputProblem};
 use super::material::Material;
 use super::section::Section;
 use super::system::{BeamRecovery, DofId, FeNode, FeSystem, Triplets};
@@ -166,9 +166,9 @@ impl BeamModel {
     /// Adds a node and returns its index. Errors on a non-finite position or a duplicate name.
     pub fn add_node(&mut self, position: [f64; 3], name: Option<&str>) -> FeResult<usize> {
         if position.iter().any(|v| !v.is_finite()) {
-            return Err(FeError::InvalidInput(format!(
-                "node position {position:?} is not finite"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::NodePosition {
+                position,
+            }));
         }
         if let Some(n) = name
             && self.node_index(&NodeRef::Name(n.to_owned())).is_ok()
@@ -240,9 +240,11 @@ impl BeamModel {
         let node = self.node_index(&node.into())?;
         for (what, v) in [("mass", mass), ("polar", polar), ("diametral", diametral)] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(FeError::InvalidInput(format!(
-                    "point mass at node {node}: {what} = {v} must be finite and >= 0"
-                )));
+                return Err(FeError::InvalidInput(InputProblem::PointMass {
+                    node,
+                    what,
+                    value: v,
+                }));
             }
         }
         self.point_masses.push(PointMass {
@@ -272,17 +274,17 @@ impl BeamModel {
         let node = self.node_index(&node.into())?;
         let k = Matrix6::from_fn(|i, j| stiffness[i][j]);
         if k.iter().any(|v| !v.is_finite()) || (k - k.transpose()).norm() > 1e-12 * k.norm() {
-            return Err(FeError::InvalidInput(format!(
-                "spring at node {node}: stiffness must be finite and symmetric"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::SpringNotSymmetric {
+                node,
+            }));
         }
         if k.symmetric_eigenvalues()
             .iter()
             .any(|&l| l < -1e-12 * k.norm())
         {
-            return Err(FeError::InvalidInput(format!(
-                "spring at node {node}: stiffness must be positive semi-definite"
-            )));
+            return Err(FeError::InvalidInput(InputProblem::SpringIndefinite {
+                node,
+            }));
         }
         self.springs.push(NodalSpring { node, stiffness });
         Ok(())
@@ -317,112 +319,13 @@ impl BeamModel {
     /// Validates the model and assembles the global sparse K, M, G (G per unit spin about
     /// `spin_axis`), the gravity load and the recovery data.
     pub fn assemble(&self) -> FeResult<FeSystem> {
+        let axis = self.check_globals()?;
         let nn = self.nodes.len();
-        if nn == 0 {
-            return Err(FeError::InvalidInput("model has no nodes".into()));
-        }
-        if self.fixed.len() != nn {
-            return Err(FeError::InvalidInput(format!(
-                "fixed has {} entries for {nn} nodes",
-                self.fixed.len()
-            )));
-        }
-        let axis = Vector3::from(self.spin_axis);
-        if !(axis.norm().is_finite() && (axis.norm() - 1.0).abs() < 1e-9) {
-            return Err(FeError::InvalidInput(format!(
-                "spin axis {:?} must be a unit vector",
-                self.spin_axis
-            )));
-        }
-        if self.gravity.iter().any(|g| !g.is_finite()) {
-            return Err(FeError::InvalidInput("gravity is not finite".into()));
-        }
         let n = DOF_PER_NODE * nn;
         let (mut k, mut m, mut g) = (Triplets::new(n), Triplets::new(n), Triplets::new(n));
-        let mut beams = Vec::with_capacity(self.elements.len());
-        for (ie, e) in self.elements.iter().enumerate() {
-            let bad = |reason: String| FeError::InvalidElement {
-                element: ie,
-                node1: e.node1,
-                node2: e.node2,
-                reason,
-            };
-            if e.node1 >= nn || e.node2 >= nn {
-                return Err(FeError::UnknownNode(format!(
-                    "#{} or #{} (element {ie})",
-                    e.node1, e.node2
-                )));
-            }
-            if e.node1 == e.node2 {
-                return Err(bad("both ends on the same node".into()));
-            }
-            let (p1, p2) = (
-                Vector3::from(self.nodes[e.node1].position),
-                Vector3::from(self.nodes[e.node2].position),
-            );
-            let (l, r) = beam::element_frame(&p1, &p2, e.reference.map(Vector3::from))
-                .map_err(|err| bad(err.to_string()))?;
-            let kl = beam::try_beam_local_stiffness(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(err.to_string()))?;
-            let ml = beam::beam_local_mass(l, &e.section, &e.material, e.shear, e.rotary_inertia)
-                .map_err(|err| bad(err.to_string()))?;
-            let gl = beam::beam_local_gyroscopic(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(err.to_string()))?;
-            // spin about `axis` is a spin (axis . e_x) Omega about the element's local x
-            let spin = axis.dot(&r.row(0).transpose());
-            let dofs: [usize; 12] = std::array::from_fn(|i| {
-                let node = if i < 6 { e.node1 } else { e.node2 };
-                DOF_PER_NODE * node + i % 6
-            });
-            k.add_block(&dofs, &beam::local_to_global(&r, &kl));
-            m.add_block(&dofs, &beam::local_to_global(&r, &ml));
-            if spin != 0.0 {
-                g.add_block(&dofs, &(spin * beam::local_to_global(&r, &gl)));
-            }
-            beams.push(BeamRecovery {
-                element: ie,
-                node1: e.node1,
-                node2: e.node2,
-                rotation: r,
-                k_local: kl,
-                m_local: ml,
-                section: e.section,
-            });
-        }
-        for p in &self.point_masses {
-            if p.node >= nn {
-                return Err(FeError::UnknownNode(format!("#{} (point mass)", p.node)));
-            }
-            let base = DOF_PER_NODE * p.node;
-            for i in 0..3 {
-                m.push(base + i, base + i, p.mass);
-            }
-            // rotational inertia Id I + (Ip - Id) a a^T; gyroscopic -Ip [a]x (module convention)
-            let j = Matrix3::identity() * p.diametral
-                + (p.polar - p.diametral) * axis * axis.transpose();
-            let gx = -p.polar * axis.cross_matrix();
-            for a in 0..3 {
-                for b in 0..3 {
-                    m.push(base + 3 + a, base + 3 + b, j[(a, b)]);
-                    if gx[(a, b)] != 0.0 {
-                        g.push(base + 3 + a, base + 3 + b, gx[(a, b)]);
-                    }
-                }
-            }
-        }
-        for s in &self.springs {
-            if s.node >= nn {
-                return Err(FeError::UnknownNode(format!("#{} (spring)", s.node)));
-            }
-            let base = DOF_PER_NODE * s.node;
-            for a in 0..6 {
-                for b in 0..6 {
-                    if s.stiffness[a][b] != 0.0 {
-                        k.push(base + a, base + b, s.stiffness[a][b]);
-                    }
-                }
-            }
-        }
+        let beams = self.add_beams(axis, &mut k, &mut m, &mut g)?;
+        self.add_point_masses(axis, &mut m, &mut g)?;
+        self.add_springs(&mut k)?;
         let nodes = self
             .nodes
             .iter()
@@ -452,5 +355,146 @@ impl BeamModel {
             self.gravity,
             beams,
         )
+    }
+
+    /// Checks what applies to the whole model (nodes, fixed masks, spin axis, gravity);
+    /// returns the spin axis.
+    fn check_globals(&self) -> FeResult<Vector3<f64>> {
+        let nn = self.nodes.len();
+        if nn == 0 {
+            return Err(FeError::InvalidInput(InputProblem::NoNodes));
+        }
+        if self.fixed.len() != nn {
+            return Err(FeError::InvalidInput(InputProblem::FixedMasks {
+                masks: self.fixed.len(),
+                nodes: nn,
+            }));
+        }
+        let axis = Vector3::from(self.spin_axis);
+        if !(axis.norm().is_finite() && (axis.norm() - 1.0).abs() < 1e-9) {
+            return Err(FeError::InvalidInput(InputProblem::SpinAxis {
+                axis: self.spin_axis,
+            }));
+        }
+        if self.gravity.iter().any(|g| !g.is_finite()) {
+            return Err(FeError::InvalidInput(InputProblem::NotFinite {
+                what: "gravity",
+            }));
+        }
+        Ok(axis)
+    }
+
+    /// Adds the beam elements to K, M and G (spin about `axis`); returns their recovery
+    /// data.
+    fn add_beams(
+        &self,
+        axis: Vector3<f64>,
+        k: &mut Triplets,
+        m: &mut Triplets,
+        g: &mut Triplets,
+    ) -> FeResult<Vec<BeamRecovery>> {
+        let nn = self.nodes.len();
+        let mut beams = Vec::with_capacity(self.elements.len());
+        for (ie, e) in self.elements.iter().enumerate() {
+            let bad = |reason: ElementProblem| FeError::InvalidElement {
+                element: ie,
+                node1: e.node1,
+                node2: e.node2,
+                reason,
+            };
+            if e.node1 >= nn || e.node2 >= nn {
+                return Err(FeError::UnknownNode(format!(
+                    "#{} or #{} (element {ie})",
+                    e.node1, e.node2
+                )));
+            }
+            if e.node1 == e.node2 {
+                return Err(bad(ElementProblem::SameNode));
+            }
+            let (p1, p2) = (
+                Vector3::from(self.nodes[e.node1].position),
+                Vector3::from(self.nodes[e.node2].position),
+            );
+            let (l, r) = beam::element_frame(&p1, &p2, e.reference.map(Vector3::from))
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+            let kl = beam::try_beam_local_stiffness(l, &e.section, &e.material, e.shear)
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+            let ml = beam::beam_local_mass(l, &e.section, &e.material, e.shear, e.rotary_inertia)
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+            let gl = beam::beam_local_gyroscopic(l, &e.section, &e.material, e.shear)
+                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+            // spin about `axis` is a spin (axis . e_x) Omega about the element's local x
+            let spin = axis.dot(&r.row(0).transpose());
+            let dofs: [usize; 12] = std::array::from_fn(|i| {
+                let node = if i < 6 { e.node1 } else { e.node2 };
+                DOF_PER_NODE * node + i % 6
+            });
+            k.add_block(&dofs, &beam::local_to_global(&r, &kl));
+            m.add_block(&dofs, &beam::local_to_global(&r, &ml));
+            if spin != 0.0 {
+                g.add_block(&dofs, &(spin * beam::local_to_global(&r, &gl)));
+            }
+            beams.push(BeamRecovery {
+                element: ie,
+                node1: e.node1,
+                node2: e.node2,
+                rotation: r,
+                k_local: kl,
+                m_local: ml,
+                section: e.section,
+            });
+        }
+        Ok(beams)
+    }
+
+    /// Adds the point masses to M and their polar inertia's gyroscopic terms to G.
+    fn add_point_masses(
+        &self,
+        axis: Vector3<f64>,
+        m: &mut Triplets,
+        g: &mut Triplets,
+    ) -> FeResult<()> {
+        let nn = self.nodes.len();
+        for p in &self.point_masses {
+            if p.node >= nn {
+                return Err(FeError::UnknownNode(format!("#{} (point mass)", p.node)));
+            }
+            let base = DOF_PER_NODE * p.node;
+            for i in 0..3 {
+                m.push(base + i, base + i, p.mass);
+            }
+            // rotational inertia Id I + (Ip - Id) a a^T; gyroscopic -Ip [a]x (module convention)
+            let j = Matrix3::identity() * p.diametral
+                + (p.polar - p.diametral) * axis * axis.transpose();
+            let gx = -p.polar * axis.cross_matrix();
+            for a in 0..3 {
+                for b in 0..3 {
+                    m.push(base + 3 + a, base + 3 + b, j[(a, b)]);
+                    if gx[(a, b)] != 0.0 {
+                        g.push(base + 3 + a, base + 3 + b, gx[(a, b)]);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds the nodal springs to K.
+    fn add_springs(&self, k: &mut Triplets) -> FeResult<()> {
+        let nn = self.nodes.len();
+        for s in &self.springs {
+            if s.node >= nn {
+                return Err(FeError::UnknownNode(format!("#{} (spring)", s.node)));
+            }
+            let base = DOF_PER_NODE * s.node;
+            for a in 0..6 {
+                for b in 0..6 {
+                    if s.stiffness[a][b] != 0.0 {
+                        k.push(base + a, base + b, s.stiffness[a][b]);
+                    }
+                }
+            }
+        }
+        Ok(())
     }
 }

@@ -5,10 +5,10 @@
 //! [`BeamModel`]: super::model::BeamModel
 
 use super::beam::Mat12;
-use super::error::{FeError, FeResult};
+use super::error::{FeError, FeResult, InputProblem};
 use super::model::{DofMask, NodeRef};
 use super::section::Section;
-use super::sparse::{self, Sparse};
+use crate::math::sparse::{self, Sparse, SparseError};
 use nalgebra::Matrix3;
 
 /// One DOF: node index (into [`FeSystem::nodes`]) and local DOF 0..5
@@ -69,7 +69,7 @@ impl Triplets {
     }
     pub fn build(self) -> FeResult<Sparse> {
         Sparse::try_new_from_triplets(self.n, self.n, &self.t)
-            .map_err(|e| FeError::LinearAlgebra(format!("sparse assembly: {e:?}")))
+            .map_err(|e| SparseError::creation("sparse assembly", e).into())
     }
 }
 
@@ -258,7 +258,9 @@ impl FeSystem {
     /// Sets the gravity acceleration (m/s^2) used by [`Self::gravity_load`].
     pub fn set_gravity(&mut self, g: [f64; 3]) -> FeResult<()> {
         if g.iter().any(|v| !v.is_finite()) {
-            return Err(FeError::InvalidInput("gravity is not finite".into()));
+            return Err(FeError::InvalidInput(InputProblem::NotFinite {
+                what: "gravity",
+            }));
         }
         self.gravity = g;
         Ok(())

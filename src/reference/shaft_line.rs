@@ -156,14 +156,16 @@ pub fn support_coordinates(reduced: &ReducedModel) -> FeResult<Vec<usize>> {
 }
 
 /// The reference shaft line for alignment ([`crate::analyses::alignment`]): hollow 0.60/0.25 m
-/// steel from the flange (-1 m) to the propeller (-110 m), the thrust bearing and B1..B10
-/// as rigid bearings, the propeller's weight (30 000 kg) at -110 m.
+/// steel from the flange (-1 m) to the propeller (-110 m), its bearings (the thrust bearing
+/// and the ten line bearings, named and placed as in [`BEARINGS`]) rigid, the propeller's
+/// weight (30 000 kg) at -110 m.
 pub fn alignment_line() -> ShaftLine {
     let mut l = ShaftLine::new(FLANGE_X, Material::steel());
     l.segment(PROPELLER_X, 0.60, 0.25);
-    l.bearings.push(Bearing::rigid("TB", THRUST_BEARING_X));
-    for (i, &x) in BEARING_X.iter().enumerate() {
-        l.bearings.push(Bearing::rigid(&format!("B{}", i + 1), x));
+    // BEARINGS lists the thrust bearing first, then the line bearings of BEARING_X
+    let stations = std::iter::once(THRUST_BEARING_X).chain(BEARING_X);
+    for (name, x) in BEARINGS.iter().zip(stations) {
+        l.bearings.push(Bearing::rigid(name, x));
     }
     l.weights
         .push(("propeller".into(), PROPELLER_X, PROPELLER.0 * 9.81));
