@@ -61,7 +61,7 @@
 use crate::error::SolveError;
 use crate::math::sparse::SparsePattern;
 use crate::model::nodes::NodeKind;
-use crate::model::{Coefficients, ElementId, ElementOutput, Model, Params, State};
+use crate::model::{Coefficients, ElementId, ElementOutput, Model, Params, Role, State};
 use crate::solvers::steady::{SteadyOptions, SteadyReport};
 use faer::Mat;
 use nalgebra::{Matrix3, Vector3};
@@ -171,6 +171,8 @@ pub struct ElementBlocks {
     pub name: String,
     /// Element kind, e.g. `"bushing"`.
     pub kind: &'static str,
+    /// What it is in the train.
+    pub role: Role,
     /// Global DOF of each local DOF.
     pub dofs: Vec<usize>,
     /// Local mass block `-dF/dvdot`, column-major `dofs.len()^2`.
@@ -303,6 +305,7 @@ pub(crate) fn linearize(
         let mut blocks = ElementBlocks {
             name: e.name().to_string(),
             kind: e.kind(),
+            role: e.role(),
             dofs: l.global[..nd].to_vec(),
             mass: vec![0.0; nd * nd],
             damping: vec![0.0; nd * nd],

@@ -769,7 +769,8 @@ impl<'a> ShapeContext<'a> {
         let mut strain = Vec::new();
         let mut diss = Vec::new();
         for e in lin.elements() {
-            if e.kind == "body" {
+            // a body's inertia is kinetic energy, counted per node above
+            if e.role == crate::model::Role::Body {
                 continue;
             }
             if e.stiffness.iter().any(|v| *v != 0.0) {

@@ -597,15 +597,9 @@ impl Shooter<'_> {
     }
 
     fn worst(&self, r: &[f64]) -> String {
-        let mut idx: Vec<usize> = (0..r.len()).collect();
-        idx.sort_by(|&a, &b| {
-            (r[b] / self.weights[b])
-                .abs()
-                .total_cmp(&(r[a] / self.weights[a]).abs())
-        });
-        idx.iter()
-            .take(3)
-            .map(|&i| format!("{} ({:.3e})", self.describe(i), r[i]))
+        super::diagnose::largest(r, |i| self.weights[i], 3)
+            .iter()
+            .map(|&(i, _)| format!("{} ({:.3e})", self.describe(i), r[i]))
             .collect::<Vec<_>>()
             .join(", ")
     }
