@@ -9,4 +9,5 @@ pub use crate::elements::torsional_spring::TorsionalSpring;
 pub use crate::error::{CompileError, Error, SolveError};
 pub use crate::math::Real;
 pub use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+pub use crate::model::params::Params;
 pub use crate::model::{Element, Marker, Model, ModelBuilder, Output, RigidBody, State};
