@@ -89,7 +89,7 @@ pub enum CompileError {
         /// Element kind.
         kind: &'static str,
         /// What is wrong.
-        reason: String,
+        reason: crate::model::ElementError,
     },
     /// A constraint is not satisfied in the initial configuration.
     #[error(

@@ -343,7 +343,8 @@ impl ShaftLine {
                     ));
                 }
                 if let Some((p, t)) = mancuso {
-                    p.validate().map_err(AlignmentError::InvalidLine)?;
+                    p.validate()
+                        .map_err(|e| AlignmentError::InvalidLine(e.to_string()))?;
                     if !t.is_finite() {
                         return bad(format!("coupling '{}': torque must be finite", c.name));
                     }

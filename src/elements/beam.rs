@@ -1,4 +1,5 @@
-//! Beam force element between two bodies: the quill shaft of seed 002 section 3.2.
+//! Beam force element between two bodies: the quill shaft of the reduction-gear paper
+//! (Codda et al.) section 3.2.
 //!
 //! A linear 2-node beam between markers A and B (origins at the two ends, A's x axis along
 //! the beam from A to B). With the rigid-body motion of end A removed, a linear beam's
@@ -16,9 +17,26 @@
 use super::bushing::Bushing;
 use crate::fe::{Material, Section, ShearModel, beam_local_stiffness};
 use crate::math::Real;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{ElementError, Output, ParamInfo, Role, Rule, check_params};
 use nalgebra::{Matrix6, Vector3};
+
+/// The parameters of a quill shaft: the moduli its stiffness derives from and its
+/// stiffness-proportional damping (the scenario's `<quill_shaft>` attributes; its length
+/// and diameters are geometry, not parameters).
+pub const QUILL_PARAMS: [ParamInfo; 3] = [
+    ParamInfo::new("youngs_modulus", "Pa", Rule::Positive),
+    ParamInfo::new("shear_modulus", "Pa", Rule::Positive),
+    ParamInfo::new("damping_time", "s", Rule::NonNegative),
+];
+
+/// The rules of a quill shaft's geometry and mass: length, outer diameter, density (the
+/// bore must be in `[0, outer_diameter)`).
+pub const QUILL_GEOMETRY: [ParamInfo; 3] = [
+    ParamInfo::new("length", "m", Rule::Positive),
+    ParamInfo::new("outer_diameter", "m", Rule::Positive),
+    ParamInfo::new("density", "kg/m^3", Rule::Positive),
+];
 
 /// A quill shaft (beam) between two bodies.
 #[derive(Clone, Debug)]
@@ -27,6 +45,8 @@ pub struct QuillShaft {
     length: f64,
     section: Section,
     material: Material,
+    shear: ShearModel,
+    beta: f64,
 }
 
 impl QuillShaft {
@@ -54,7 +74,25 @@ impl QuillShaft {
             length,
             section,
             material,
+            shear,
+            beta,
         }
+    }
+
+    /// The same beam with `material` and damping `beta`: the stiffness and damping
+    /// re-derived (exactly as [`QuillShaft::new`] derives them).
+    fn rebuilt(&self, material: Material, beta: f64) -> Self {
+        let (a, b) = self.law.marker_names();
+        Self::new(
+            self.law.name(),
+            a,
+            b,
+            self.length,
+            self.section,
+            material,
+            self.shear,
+            beta,
+        )
     }
 
     /// End-B stiffness block in A's frame.
@@ -81,32 +119,52 @@ impl Connector for QuillShaft {
     fn kind(&self) -> &'static str {
         "beam"
     }
+    fn role(&self) -> Role {
+        Role::Shaft
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &QUILL_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0 => self.material.e(),
+            1 => self.material.g(),
+            2 => self.beta,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let m = &self.material;
+        let material = match index {
+            0 => Material::new(value, m.g(), m.density()).ok()?,
+            1 => Material::new(m.e(), value, m.density()).ok()?,
+            2 => return Some(self.rebuilt(*m, value)),
+            _ => return None,
+        };
+        Some(self.rebuilt(material, self.beta))
+    }
     fn markers(&self) -> Vec<String> {
         self.law.markers()
     }
     fn memory_len(&self) -> usize {
         self.law.memory_len()
     }
-    fn validate(&self) -> Result<(), String> {
-        if !(self.length.is_finite() && self.length > 0.0) {
-            return Err(format!(
-                "beam length must be positive, got {} m",
-                self.length
-            ));
-        }
+    fn validate(&self) -> Result<(), ElementError> {
+        QUILL_GEOMETRY[0].check(self.length)?;
+        check_params(&QUILL_PARAMS, |i| self.param(i))?;
         self.law.validate()
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         self.law.init_memory(k, mem);
     }
-    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), String> {
+    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), ElementError> {
         let (a, b) = (k.marker(0), k.marker(1));
         let d = a.rotation.transpose() * (b.position - a.position);
         if ((d.x - self.length) / self.length).abs() > 1e-6 || d.y.hypot(d.z) > 1e-6 * self.length {
-            return Err(format!(
+            return Err(ElementError::geometry(format!(
                 "marker B must lie on marker A's x axis at the beam length {} m; it is at ({:.6}, {:.6}, {:.6}) m in A's frame",
                 self.length, d.x, d.y, d.z
-            ));
+            )));
         }
         Ok(())
     }

@@ -2,11 +2,17 @@
 //! constraints on flexible-body coordinates (bearings of a shaft line).
 
 use super::torsional_spring::twist_gradient;
+use crate::elements::bushing::GENERAL_PARAMS;
 use crate::elements::loads::TorqueLaw;
 use crate::math::{Quat, Real};
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
+use crate::model::{ElementError, Output, ParamInfo, Role, Rule, check_params};
 use nalgebra::Vector3;
+
+/// The parameters of a bushing interface link: its diagonal stiffness and damping
+/// (`stiffness_x` .. `damping_rz`, the scenario's `<stiffness>` and `<damping>` children of
+/// an `<interface connection="bushing">`), with a bushing's rules.
+pub const INTERFACE_BUSHING_PARAMS: &[ParamInfo] = GENERAL_PARAMS.split_at(12).0;
 
 /// How an interface node of a flexible body is joined to a rigid body's marker.
 #[derive(Clone, Debug, PartialEq)]
@@ -149,6 +155,31 @@ impl Connector for FlexibleJoint {
             InterfaceLink::Bushing { .. } => "flexible_bushing",
         }
     }
+    fn role(&self) -> Role {
+        Role::Joint
+    }
+    fn params(&self) -> &[ParamInfo] {
+        match self.link {
+            InterfaceLink::Fixed => &[],
+            InterfaceLink::Bushing { .. } => INTERFACE_BUSHING_PARAMS,
+        }
+    }
+    fn param(&self, index: usize) -> f64 {
+        match (&self.link, index) {
+            (InterfaceLink::Bushing { stiffness, .. }, 0..6) => stiffness[index],
+            (InterfaceLink::Bushing { damping, .. }, 6..12) => damping[index - 6],
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let mut j = self.clone();
+        match (&mut j.link, index) {
+            (InterfaceLink::Bushing { stiffness, .. }, 0..6) => stiffness[index] = value,
+            (InterfaceLink::Bushing { damping, .. }, 6..12) => damping[index - 6] = value,
+            _ => return None,
+        }
+        Some(j)
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.marker.clone()]
     }
@@ -164,17 +195,8 @@ impl Connector for FlexibleJoint {
     fn memory_len(&self) -> usize {
         8 // [unwrapped twist, initial position (3), initial orientation (4)]
     }
-    fn validate(&self) -> Result<(), String> {
-        if let InterfaceLink::Bushing { stiffness, damping } = &self.link {
-            if stiffness
-                .iter()
-                .chain(damping)
-                .any(|v| !(v.is_finite() && *v >= 0.0))
-            {
-                return Err("interface stiffness and damping must be finite and >= 0".into());
-            }
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(self.params(), |i| self.param(i))
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         let m = k.marker(0);
@@ -183,10 +205,12 @@ impl Connector for FlexibleJoint {
         mem[M_Q0] = m.orientation.w;
         mem[M_Q0 + 1..M_Q0 + 4].copy_from_slice(m.orientation.v.as_slice());
     }
-    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), String> {
+    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), ElementError> {
         let tilt = k.marker(0).axis(0).cross(&Vector3::x()).norm();
         if tilt > 1e-6 {
-            return Err("the marker's x axis must be along the shaft line (global x)".into());
+            return Err(ElementError::geometry(
+                "the marker's x axis must be along the shaft line (global x)",
+            ));
         }
         Ok(())
     }
@@ -242,8 +266,8 @@ impl Connector for FlexibleJoint {
 }
 
 /// A kinematic support of flexible-body coordinates: `count` consecutive coordinates held at
-/// their initial values (an infinitely stiff bearing: lateral, or lateral and axial; seed 002
-/// section 3.5). Reports the reactions the support exerts on the shaft.
+/// their initial values (an infinitely stiff bearing: lateral, or lateral and axial; the
+/// reduction-gear paper (Codda et al.) section 3.5). Reports the reactions the support exerts on the shaft.
 #[derive(Clone, Debug)]
 pub struct CoordinateSupport {
     name: String,
@@ -271,6 +295,9 @@ impl Connector for CoordinateSupport {
     fn kind(&self) -> &'static str {
         "support"
     }
+    fn role(&self) -> crate::model::Role {
+        crate::model::Role::Bearing
+    }
     fn markers(&self) -> Vec<String> {
         Vec::new()
     }
@@ -283,14 +310,10 @@ impl Connector for CoordinateSupport {
     fn memory_len(&self) -> usize {
         self.count
     }
-    fn validate(&self) -> Result<(), String> {
-        if self.count == 0 || self.count > 6 {
-            return Err(format!(
-                "a support holds 1 to 6 coordinates, not {}",
-                self.count
-            ));
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        // a support holds 1 to 6 coordinates
+        ParamInfo::new("coordinate count", "", Rule::Within { min: 1.0, max: 6.0 })
+            .check(self.count as f64)
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         for (i, m) in mem.iter_mut().enumerate() {
@@ -350,6 +373,25 @@ impl Connector for CoordinateTorque {
     }
     fn kind(&self) -> &'static str {
         "speed_torque"
+    }
+    fn role(&self) -> Role {
+        Role::Load
+    }
+    fn params(&self) -> &[ParamInfo] {
+        self.law.params()
+    }
+    fn param(&self, index: usize) -> f64 {
+        self.law.param(index)
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let law = self.law.with_param(index, value)?;
+        Some(Self {
+            law,
+            ..self.clone()
+        })
+    }
+    fn validate(&self) -> Result<(), ElementError> {
+        self.law.validate()
     }
     fn markers(&self) -> Vec<String> {
         Vec::new()

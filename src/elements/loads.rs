@@ -4,7 +4,10 @@
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
-use crate::model::{Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output};
+use crate::model::{
+    Connectivity, Element, ElementContext, ElementError, ElementOutput, MarkerState, Output,
+    ParamInfo, Role, Rule, check_params,
+};
 use nalgebra::Vector3;
 use std::sync::Arc;
 
@@ -16,6 +19,17 @@ pub enum LoadFrame {
     /// The marker's axes (the load turns with the body).
     Marker,
 }
+
+/// The parameters of a constant load: its force (N) and torque (N m) components, in its
+/// frame's axes (the scenario's `force="x y z"` and `torque="x y z"`).
+pub const CONSTANT_LOAD_PARAMS: [ParamInfo; 6] = [
+    ParamInfo::new("force_x", "N", Rule::Finite),
+    ParamInfo::new("force_y", "N", Rule::Finite),
+    ParamInfo::new("force_z", "N", Rule::Finite),
+    ParamInfo::new("torque_x", "N m", Rule::Finite),
+    ParamInfo::new("torque_y", "N m", Rule::Finite),
+    ParamInfo::new("torque_z", "N m", Rule::Finite),
+];
 
 /// A constant force and moment at a marker.
 #[derive(Clone, Debug)]
@@ -57,19 +71,33 @@ impl Connector for ConstantLoad {
     fn kind(&self) -> &'static str {
         "constant_load"
     }
+    fn role(&self) -> Role {
+        Role::Load
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &CONSTANT_LOAD_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0..3 => self.force[index],
+            3..6 => self.moment[index - 3],
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let mut s = self.clone();
+        match index {
+            0..3 => s.force[index] = value,
+            3..6 => s.moment[index - 3] = value,
+            _ => return None,
+        }
+        Some(s)
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.marker.clone()]
     }
-    fn validate(&self) -> Result<(), String> {
-        if self
-            .force
-            .iter()
-            .chain(self.moment.iter())
-            .any(|v| !v.is_finite())
-        {
-            return Err("load components must be finite".into());
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(&CONSTANT_LOAD_PARAMS, |i| self.param(i))
     }
     fn eval<T: Real>(&self, k: &Kinematics<'_, T>, out: &mut ConnectorOut<'_, T>) {
         let m = k.marker(0);
@@ -88,7 +116,8 @@ impl Connector for ConstantLoad {
 /// How a speed-dependent torque depends on the relative spin speed `w`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TorqueLaw {
-    /// Propeller (seed 002 section 5): `T = -P_max w |w| / w_max^3`, opposing rotation.
+    /// Propeller (the reduction-gear paper (Codda et al.) section 5):
+    /// `T = -P_max w |w| / w_max^3`, opposing rotation.
     Propeller {
         /// Maximum power (W).
         p_max: f64,
@@ -122,22 +151,60 @@ impl TorqueLaw {
         }
     }
 
-    fn validate(&self) -> Result<(), String> {
-        let ok = |x: f64| x.is_finite() && x > 0.0;
+    /// Its parameters (none for a table), named as the scenario's `<load>` attributes.
+    pub fn params(&self) -> &'static [ParamInfo] {
         match self {
-            TorqueLaw::Propeller { p_max, w_max } if !(ok(*p_max) && ok(*w_max)) => Err(format!(
-                "propeller law needs p_max > 0 and w_max > 0, got {p_max} and {w_max}"
-            )),
-            TorqueLaw::Quadratic { t0, w0 } if !(t0.is_finite() && ok(*w0)) => Err(format!(
-                "quadratic law needs finite t0 and w0 > 0, got {t0} and {w0}"
-            )),
-            TorqueLaw::Linear { c } if !c.is_finite() => {
-                Err(format!("linear law needs finite c, got {c}"))
-            }
-            _ => Ok(()),
+            TorqueLaw::Propeller { .. } => &PROPELLER_PARAMS,
+            TorqueLaw::Quadratic { .. } => &QUADRATIC_PARAMS,
+            TorqueLaw::Linear { .. } => &LINEAR_LAW_PARAMS,
+            TorqueLaw::Table(_) => &[],
         }
     }
+
+    /// The value of parameter `i` of [`TorqueLaw::params`].
+    pub fn param(&self, i: usize) -> f64 {
+        match (self, i) {
+            (TorqueLaw::Propeller { p_max, .. }, 0) => *p_max,
+            (TorqueLaw::Propeller { w_max, .. }, 1) => *w_max,
+            (TorqueLaw::Quadratic { t0, .. }, 0) => *t0,
+            (TorqueLaw::Quadratic { w0, .. }, 1) => *w0,
+            (TorqueLaw::Linear { c }, 0) => *c,
+            _ => f64::NAN,
+        }
+    }
+
+    /// The law with parameter `i` set to `v` (`None` if it has no such parameter).
+    pub fn with_param(&self, i: usize, v: f64) -> Option<Self> {
+        let mut law = self.clone();
+        match (&mut law, i) {
+            (TorqueLaw::Propeller { p_max, .. }, 0) => *p_max = v,
+            (TorqueLaw::Propeller { w_max, .. }, 1) => *w_max = v,
+            (TorqueLaw::Quadratic { t0, .. }, 0) => *t0 = v,
+            (TorqueLaw::Quadratic { w0, .. }, 1) => *w0 = v,
+            (TorqueLaw::Linear { c }, 0) => *c = v,
+            _ => return None,
+        }
+        Some(law)
+    }
+
+    /// Check the parameters against their rules.
+    pub fn validate(&self) -> Result<(), ElementError> {
+        check_params(self.params(), |i| self.param(i))
+    }
 }
+
+/// The parameters of the propeller law (`<load type="propeller">`).
+pub const PROPELLER_PARAMS: [ParamInfo; 2] = [
+    ParamInfo::new("p_max", "W", Rule::Positive),
+    ParamInfo::new("w_max", "rad/s", Rule::Positive),
+];
+/// The parameters of the quadratic law (`<load type="quadratic">`).
+pub const QUADRATIC_PARAMS: [ParamInfo; 2] = [
+    ParamInfo::new("t0", "N m", Rule::Finite),
+    ParamInfo::new("w0", "rad/s", Rule::Positive),
+];
+/// The parameter of the linear law (`<load type="linear">`).
+pub const LINEAR_LAW_PARAMS: [ParamInfo; 1] = [ParamInfo::new("c", "N m s/rad", Rule::Finite)];
 
 /// A torque about marker B's x axis depending on B's spin speed relative to marker A
 /// (ground by default); the reaction acts on A.
@@ -176,10 +243,26 @@ impl Connector for SpeedTorque {
     fn kind(&self) -> &'static str {
         "speed_torque"
     }
+    fn role(&self) -> Role {
+        Role::Load
+    }
+    fn params(&self) -> &[ParamInfo] {
+        self.law.params()
+    }
+    fn param(&self, index: usize) -> f64 {
+        self.law.param(index)
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let law = self.law.with_param(index, value)?;
+        Some(Self {
+            law,
+            ..self.clone()
+        })
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.marker.clone(), self.reference.clone()]
     }
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), ElementError> {
         self.law.validate()
     }
     fn eval<T: Real>(&self, k: &Kinematics<'_, T>, out: &mut ConnectorOut<'_, T>) {
@@ -235,6 +318,9 @@ impl Element for UserLoad {
     }
     fn kind(&self) -> &'static str {
         "user_load"
+    }
+    fn role(&self) -> Role {
+        Role::Load
     }
     fn connectivity(&self) -> Connectivity {
         Connectivity::markers(&[self.marker.as_str()])

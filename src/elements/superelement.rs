@@ -10,7 +10,9 @@
 //! train's actual speed.
 
 use crate::fe::ReducedModel;
-use crate::model::{Connectivity, Element, ElementContext, ElementOutput, Output};
+use crate::model::{
+    Connectivity, Element, ElementContext, ElementError, ElementOutput, Output, Role, Rule,
+};
 
 /// A reduced flexible body.
 #[derive(Clone, Debug)]
@@ -94,31 +96,48 @@ impl Element for Superelement {
     fn kind(&self) -> &'static str {
         "flexible_body"
     }
+    fn role(&self) -> Role {
+        Role::Flexible
+    }
     fn connectivity(&self) -> Connectivity {
         Connectivity {
             markers: Vec::new(),
             linear: vec![(self.node.clone(), 0, self.n)],
         }
     }
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), ElementError> {
         let n = self.n;
         for (what, m) in [
-            ("mass", &self.mass),
-            ("stiffness", &self.stiffness),
-            ("damping", &self.damping),
-            ("gyroscopic", &self.gyroscopic),
+            ("mass matrix", &self.mass),
+            ("stiffness matrix", &self.stiffness),
+            ("damping matrix", &self.damping),
+            ("gyroscopic matrix", &self.gyroscopic),
         ] {
             if m.len() != n * n || m.iter().any(|v| !v.is_finite()) {
-                return Err(format!("{what} matrix is not a finite {n}x{n} matrix"));
+                return Err(ElementError::BadShape {
+                    what,
+                    expected: format!("{n}x{n} matrix"),
+                });
             }
         }
         if self.gravity.len() != n || self.gravity.iter().any(|v| !v.is_finite()) {
-            return Err("gravity load is not a finite vector of the model's size".into());
+            return Err(ElementError::BadShape {
+                what: "gravity load",
+                expected: "vector of the model's size".into(),
+            });
         }
-        if let Some(s) = self.spin {
-            if s >= n {
-                return Err(format!("spin coordinate {s} is out of range (n = {n})"));
-            }
+        if let Some(s) = self.spin
+            && s >= n
+        {
+            return Err(ElementError::OutOfRange {
+                parameter: "spin coordinate".into(),
+                value: s as f64,
+                requirement: Rule::Within {
+                    min: 0.0,
+                    max: n.saturating_sub(1) as f64,
+                },
+                unit: "",
+            });
         }
         Ok(())
     }

@@ -2,9 +2,15 @@
 //! unwrapped relative spin angle (valid through any number of revolutions).
 
 use crate::math::Real;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics, MarkerKin, relative_twist};
+use crate::model::{ElementError, Output, ParamInfo, Role, Rule, check_params};
 use nalgebra::{Matrix3, Vector3};
+
+/// The parameters of a torsional spring (the scenario's `<torsional_spring>` attributes).
+pub const TORSIONAL_SPRING_PARAMS: [ParamInfo; 2] = [
+    ParamInfo::new("stiffness", "N m/rad", Rule::NonNegative),
+    ParamInfo::new("damping", "N m s/rad", Rule::NonNegative),
+];
 
 /// Gradient `dphi/deps` of the twist angle of `q_rel = q_A^* q_B` about `axis` (A's frame)
 /// with respect to a left rotation increment `eps` of `q_rel`; equal to `axis` when there
@@ -74,20 +80,36 @@ impl Connector for TorsionalSpring {
     fn kind(&self) -> &'static str {
         "torsional_spring"
     }
+    fn role(&self) -> Role {
+        Role::Shaft
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &TORSIONAL_SPRING_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0 => self.k,
+            1 => self.c,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let mut s = self.clone();
+        match index {
+            0 => s.k = value,
+            1 => s.c = value,
+            _ => return None,
+        }
+        Some(s)
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]
     }
     fn memory_len(&self) -> usize {
         2 // [unwrapped twist at last step, twist in the initial configuration]
     }
-    fn validate(&self) -> Result<(), String> {
-        if !(self.k.is_finite() && self.k >= 0.0) {
-            return Err(format!("stiffness must be finite and >= 0, got {}", self.k));
-        }
-        if !(self.c.is_finite() && self.c >= 0.0) {
-            return Err(format!("damping must be finite and >= 0, got {}", self.c));
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(&TORSIONAL_SPRING_PARAMS, |i| self.param(i))
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         let phi = relative_twist(k.marker(0), k.marker(1), &Vector3::x(), 0.0);

@@ -5,9 +5,55 @@
 //! With the spatial angular velocity `w` and the spatial inertia `J_s = R J R^T` about the
 //! centre of mass, the Euler equations read `J_s dw/dt + w x J_s w = M` (global axes).
 
-use super::{Connectivity, Element, ElementContext, ElementOutput, Output};
+use super::{
+    Connectivity, Element, ElementContext, ElementError, ElementOutput, Output, ParamInfo,
+    Rule, check_params,
+};
 use crate::math::rotation::skew;
 use nalgebra::{Matrix3, Vector3};
+
+/// The parameters of a body: its mass and its inertia about the centre of mass in body axes
+/// (named as URDF's `<mass value>` and `<inertia ixx ...>`; the tensor as a whole must be
+/// symmetric, positive definite and satisfy the triangle inequality).
+pub const BODY_PARAMS: [ParamInfo; 7] = [
+    ParamInfo::new("mass", "kg", Rule::Positive),
+    ParamInfo::new("ixx", "kg m^2", Rule::Finite),
+    ParamInfo::new("ixy", "kg m^2", Rule::Finite),
+    ParamInfo::new("ixz", "kg m^2", Rule::Finite),
+    ParamInfo::new("iyy", "kg m^2", Rule::Finite),
+    ParamInfo::new("iyz", "kg m^2", Rule::Finite),
+    ParamInfo::new("izz", "kg m^2", Rule::Finite),
+];
+
+/// Entries `(row, column)` of the inertia parameters `ixx, ixy, ixz, iyy, iyz, izz`.
+const INERTIA_ENTRIES: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+
+/// Inertia tensor checks: symmetric, positive definite, principal moments satisfying the
+/// triangle inequality (a real mass distribution has I1 + I2 >= I3). The error says what
+/// the tensor is not (the model prefixes "inertia tensor").
+pub(crate) fn check_inertia(j: &Matrix3<f64>) -> Result<(), ElementError> {
+    let bad = |what: String| Err(ElementError::Inconsistent { what });
+    let scale = j.abs().max();
+    if (j - j.transpose()).abs().max() > 1e-9 * scale {
+        return bad("is not symmetric".into());
+    }
+    let eig = nalgebra::SymmetricEigen::new(*j);
+    let mut p: Vec<f64> = eig.eigenvalues.iter().copied().collect();
+    p.sort_by(f64::total_cmp);
+    if p[0] <= 0.0 {
+        return bad(format!(
+            "is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e} kg m^2)",
+            p[0], p[1], p[2]
+        ));
+    }
+    if p[0] + p[1] < p[2] * (1.0 - 1e-9) {
+        return bad(format!(
+            "violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e} kg m^2",
+            p[0], p[1], p[2]
+        ));
+    }
+    Ok(())
+}
 
 /// Inertia and weight of one rigid body.
 #[derive(Clone, Debug)]
@@ -47,6 +93,41 @@ impl Element for BodyElement {
     }
     fn kind(&self) -> &'static str {
         "body"
+    }
+    fn role(&self) -> super::Role {
+        super::Role::Body
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &BODY_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0 => self.mass,
+            1..7 => {
+                let (r, c) = INERTIA_ENTRIES[index - 1];
+                self.inertia[(r, c)]
+            }
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Box<dyn Element>> {
+        let mut b = self.clone();
+        match index {
+            0 => b.mass = value,
+            1..7 => {
+                let (r, c) = INERTIA_ENTRIES[index - 1];
+                b.inertia[(r, c)] = value;
+                b.inertia[(c, r)] = value;
+            }
+            _ => return None,
+        }
+        Some(Box::new(b))
+    }
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(&BODY_PARAMS, |i| self.param(i))?;
+        check_inertia(&self.inertia).map_err(|e| ElementError::Inconsistent {
+            what: format!("inertia tensor {e}"),
+        })
     }
     fn connectivity(&self) -> Connectivity {
         Connectivity::markers(&[self.marker.as_str()])

@@ -4,7 +4,7 @@ use super::builder::{MarkerPose, ModelBuilder};
 use super::{BodyInfo, DofGroup, ElementLayout, MarkerInfo, Model};
 use crate::error::CompileError;
 use crate::math::sparse::SparsePattern;
-use crate::model::body::BodyElement;
+use crate::model::body::{self, BODY_PARAMS, BodyElement};
 use crate::model::ids::{MarkerId, NodeId};
 use crate::model::nodes::{Node, NodeInit, NodeKind};
 use crate::model::{Coefficients, Element, ElementContext, ElementOutput, State};
@@ -26,33 +26,12 @@ fn check_finite(item: &str, field: &str, values: &[f64]) -> Result<(), CompileEr
     }
 }
 
-/// Inertia tensor checks: symmetric, positive definite, principal moments satisfying the
-/// triangle inequality (a real mass distribution has I1 + I2 >= I3).
+/// The inertia tensor checks of a body ([`body::check_inertia`]).
 fn check_inertia(body: &str, j: &Matrix3<f64>) -> Result<(), CompileError> {
-    let bad = |reason: String| CompileError::InvalidInertia {
+    body::check_inertia(j).map_err(|e| CompileError::InvalidInertia {
         body: body.to_string(),
-        reason,
-    };
-    let scale = j.abs().max();
-    if (j - j.transpose()).abs().max() > 1e-9 * scale {
-        return Err(bad("is not symmetric".into()));
-    }
-    let eig = nalgebra::SymmetricEigen::new(*j);
-    let mut p: Vec<f64> = eig.eigenvalues.iter().copied().collect();
-    p.sort_by(f64::total_cmp);
-    if p[0] <= 0.0 {
-        return Err(bad(format!(
-            "is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e} kg m^2)",
-            p[0], p[1], p[2]
-        )));
-    }
-    if p[0] + p[1] < p[2] * (1.0 - 1e-9) {
-        return Err(bad(format!(
-            "violates the triangle inequality: principal moments {:.6e} + {:.6e} < {:.6e} kg m^2",
-            p[0], p[1], p[2]
-        )));
-    }
-    Ok(())
+        reason: e.to_string(),
+    })
 }
 
 impl ModelBuilder {
@@ -79,7 +58,7 @@ impl ModelBuilder {
                     name: b.name.clone(),
                 });
             }
-            if !(b.mass.is_finite() && b.mass > 0.0) {
+            if !BODY_PARAMS[0].rule.accepts(b.mass) {
                 return Err(CompileError::NonPositiveMass {
                     body: b.name.clone(),
                     mass: b.mass,

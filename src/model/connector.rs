@@ -26,7 +26,7 @@
 //! ```
 
 use super::params::ParamInfo;
-use super::{Connectivity, Element, ElementContext, ElementOutput, Output, Role};
+use super::{Connectivity, Element, ElementContext, ElementError, ElementOutput, Output, Role};
 use crate::math::{Dual, Quat, Real};
 use nalgebra::{Matrix3, Vector3};
 
@@ -277,7 +277,7 @@ pub trait Connector: Send + Sync + std::fmt::Debug + 'static {
         0
     }
     /// Parameter checks.
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), ElementError> {
         Ok(())
     }
     /// Whether forces depend on time explicitly.
@@ -286,7 +286,7 @@ pub trait Connector: Send + Sync + std::fmt::Debug + 'static {
     }
     /// Check against the initial configuration (called once at compile time, after
     /// `init_memory`, so `k.memory` holds the initial memory).
-    fn check_initial(&self, _k: &Kinematics<'_, f64>) -> Result<(), String> {
+    fn check_initial(&self, _k: &Kinematics<'_, f64>) -> Result<(), ElementError> {
         Ok(())
     }
     /// Initialise memory.
@@ -463,19 +463,16 @@ impl<C: Connector> Element for AutoDiff<C> {
     fn memory_len(&self) -> usize {
         self.0.memory_len()
     }
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), ElementError> {
+        let too_many = |what, limit| Err(ElementError::TooMany { what, limit });
         if self.0.markers().len() > MAX_MARKERS {
-            return Err(format!("a connector may use at most {MAX_MARKERS} markers"));
+            return too_many("markers", MAX_MARKERS);
         }
         if self.0.linear().iter().map(|l| l.2).sum::<usize>() > MAX_LIN {
-            return Err(format!(
-                "a connector may use at most {MAX_LIN} linear coordinates"
-            ));
+            return too_many("linear coordinates", MAX_LIN);
         }
         if self.0.n_multipliers() > MAX_MULT {
-            return Err(format!(
-                "a connector may have at most {MAX_MULT} constraint equations"
-            ));
+            return too_many("constraint equations", MAX_MULT);
         }
         self.0.validate()
     }
@@ -494,7 +491,7 @@ impl<C: Connector> Element for AutoDiff<C> {
         let k = Self::kinematics::<f64, false>(ctx);
         self.0.outputs(&k)
     }
-    fn check_initial(&self, ctx: &ElementContext<'_>) -> Result<(), String> {
+    fn check_initial(&self, ctx: &ElementContext<'_>) -> Result<(), ElementError> {
         let k = Self::kinematics::<f64, false>(ctx);
         self.0.check_initial(&k)
     }

@@ -18,7 +18,7 @@
 //! `B = dPhi/dq` and perturbations of a rigid node's pose are `(dx, dtheta)` with
 //! `R -> exp(dtheta^) R` (spatial, left).
 
-use crate::model::params::ParamInfo;
+use crate::model::params::{ParamInfo, Rule};
 use crate::model::{ElementLayout, Model, NodeId, State};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
@@ -323,6 +323,128 @@ pub enum Role {
     Other,
 }
 
+/// Why an element's parameters, or the initial configuration it finds, are invalid: what
+/// [`Element::validate`] and [`Element::check_initial`] return (the model adds the element's
+/// name and kind, [`CompileError::InvalidElement`](crate::error::CompileError)).
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ElementError {
+    /// A parameter breaks its [`Rule`] (see [`ParamInfo::check`]).
+    OutOfRange {
+        /// The parameter (its scenario attribute name).
+        parameter: String,
+        /// The value given.
+        value: f64,
+        /// What it must satisfy.
+        requirement: Rule,
+        /// Its SI unit ("" if dimensionless).
+        unit: &'static str,
+    },
+    /// Parameters that do not fit together (e.g. a ring gear smaller than its pinion).
+    Inconsistent {
+        /// What is wrong.
+        what: String,
+    },
+    /// A matrix or vector with a non-finite entry.
+    NotFinite {
+        /// Which (e.g. "stiffness").
+        what: &'static str,
+    },
+    /// A negative diagonal entry of a stiffness or damping matrix.
+    NegativeEntry {
+        /// "stiffness" or "damping".
+        matrix: &'static str,
+        /// Direction (0..6, `[x, y, z, rx, ry, rz]`).
+        direction: usize,
+        /// The entry.
+        value: f64,
+    },
+    /// A matrix that must be symmetric is not.
+    NotSymmetric {
+        /// "stiffness" or "damping".
+        matrix: &'static str,
+    },
+    /// A matrix or vector of the wrong size or with non-finite entries.
+    BadShape {
+        /// What (e.g. "mass matrix").
+        what: &'static str,
+        /// What it must be (e.g. "3x3 matrix").
+        expected: String,
+    },
+    /// A connector uses more of something than the automatic differentiation supports.
+    TooMany {
+        /// What (e.g. "markers").
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+    },
+    /// A computation from the parameters has no solution (a singular system).
+    Singular {
+        /// What (e.g. "plate conditions").
+        what: &'static str,
+    },
+    /// The initial configuration does not fit the element (axes not aligned, a distance
+    /// that does not match, ...).
+    Geometry {
+        /// What is wrong.
+        what: String,
+    },
+}
+
+impl std::fmt::Display for ElementError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ElementError::OutOfRange {
+                parameter,
+                value,
+                requirement,
+                unit,
+            } => {
+                write!(
+                    f,
+                    "{parameter} must be {}, got {value}",
+                    requirement.requirement(unit)
+                )?;
+                if unit.is_empty() {
+                    Ok(())
+                } else {
+                    write!(f, " {unit}")
+                }
+            }
+            ElementError::Inconsistent { what } | ElementError::Geometry { what } => {
+                f.write_str(what)
+            }
+            ElementError::NotFinite { what } => write!(f, "{what} has a non-finite entry"),
+            ElementError::NegativeEntry {
+                matrix,
+                direction,
+                value,
+            } => write!(f, "negative {matrix} in direction {direction}: {value}"),
+            ElementError::NotSymmetric { matrix } => write!(f, "{matrix} matrix is not symmetric"),
+            ElementError::BadShape { what, expected } => {
+                write!(f, "{what} is not a finite {expected}")
+            }
+            ElementError::TooMany { what, limit } => {
+                write!(f, "a connector may use at most {limit} {what}")
+            }
+            ElementError::Singular { what } => write!(f, "singular {what}"),
+        }
+    }
+}
+
+impl std::error::Error for ElementError {}
+
+impl ElementError {
+    /// An [`ElementError::Inconsistent`].
+    pub fn inconsistent(what: impl Into<String>) -> Self {
+        ElementError::Inconsistent { what: what.into() }
+    }
+    /// An [`ElementError::Geometry`].
+    pub fn geometry(what: impl Into<String>) -> Self {
+        ElementError::Geometry { what: what.into() }
+    }
+}
+
 /// The one extension point: anything that carries equations.
 pub trait Element: Send + Sync + std::fmt::Debug {
     /// The element's name (unique in the model).
@@ -366,8 +488,8 @@ pub trait Element: Send + Sync + std::fmt::Debug {
         0
     }
 
-    /// Check parameters; the message names what is wrong (the model adds the element name).
-    fn validate(&self) -> Result<(), String> {
+    /// Check parameters; the error names what is wrong (the model adds the element name).
+    fn validate(&self) -> Result<(), ElementError> {
         Ok(())
     }
 
@@ -392,7 +514,7 @@ pub trait Element: Send + Sync + std::fmt::Debug {
 
     /// Check the element against the initial configuration (geometry that only the
     /// assembled model knows, e.g. parallel gear axes); called once when the model compiles.
-    fn check_initial(&self, _ctx: &ElementContext<'_>) -> Result<(), String> {
+    fn check_initial(&self, _ctx: &ElementContext<'_>) -> Result<(), ElementError> {
         Ok(())
     }
 }

@@ -17,12 +17,12 @@ pub mod state;
 
 pub use builder::{Marker, ModelBuilder, RigidBody};
 pub use element::{
-    Coefficients, Connectivity, Element, ElementContext, ElementOutput, MarkerState, Output,
-    RigidNodeState, Role,
+    Coefficients, Connectivity, Element, ElementContext, ElementError, ElementOutput, MarkerState,
+    Output, RigidNodeState, Role,
 };
 pub use ids::{ElementId, MarkerId, NodeId};
 pub use observer::Observer;
-pub use params::{ParamError, ParamId, ParamInfo, Params, Rule};
+pub use params::{ParamError, ParamId, ParamInfo, Params, Rule, check_params};
 pub use state::{RigidPose, State, StateError};
 
 use crate::math::sparse::SparsePattern;

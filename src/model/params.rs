@@ -29,11 +29,11 @@
 //! # Ok::<(), driveline::Error>(())
 //! ```
 
-use super::{Element, ElementId, Model};
+use super::{Element, ElementError, ElementId, Model};
 use std::sync::Arc;
 
 /// What values a parameter accepts. The one rule a parameter has: the model compiler, the
-/// scenario validation and [`Params::set`] all check it.
+/// scenario validation and [`Params::set`] all check it (through [`ParamInfo::check`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Rule {
     /// Any finite value.
@@ -49,6 +49,20 @@ pub enum Rule {
         /// Largest allowed value.
         max: f64,
     },
+    /// Finite and strictly between `min` and `max`: `(min, max)`.
+    Between {
+        /// Lower bound (excluded).
+        min: f64,
+        /// Upper bound (excluded).
+        max: f64,
+    },
+    /// Finite, `>= min` and `< max`: `[min, max)`.
+    HalfOpen {
+        /// Smallest allowed value.
+        min: f64,
+        /// Upper bound (excluded).
+        max: f64,
+    },
 }
 
 impl Rule {
@@ -60,6 +74,8 @@ impl Rule {
                 Rule::NonNegative => value >= 0.0,
                 Rule::Positive => value > 0.0,
                 Rule::Within { min, max } => (min..=max).contains(&value),
+                Rule::Between { min, max } => value > min && value < max,
+                Rule::HalfOpen { min, max } => value >= min && value < max,
             }
     }
 
@@ -70,6 +86,24 @@ impl Rule {
             Rule::NonNegative => "finite and >= 0".into(),
             Rule::Positive => "finite and > 0".into(),
             Rule::Within { min, max } => format!("within [{min}, {max}]"),
+            Rule::Between { min, max } => format!("within ({min}, {max})"),
+            Rule::HalfOpen { min, max } => format!("within [{min}, {max})"),
+        }
+    }
+
+    /// What the rule asks for, short, for a value in `unit` ("> 0", "in [0, 1]"); bounds of
+    /// angles (`unit` "rad") in degrees ("in (0, 90) deg").
+    pub fn requirement(&self, unit: &str) -> String {
+        let deg = unit == "rad";
+        let b = |x: f64| if deg { x.to_degrees() } else { x };
+        let tail = if deg { " deg" } else { "" };
+        match *self {
+            Rule::Finite => "finite".into(),
+            Rule::NonNegative => ">= 0".into(),
+            Rule::Positive => "> 0".into(),
+            Rule::Within { min, max } => format!("in [{}, {}]{tail}", b(min), b(max)),
+            Rule::Between { min, max } => format!("in ({}, {}){tail}", b(min), b(max)),
+            Rule::HalfOpen { min, max } => format!("in [{}, {}){tail}", b(min), b(max)),
         }
     }
 }
@@ -90,6 +124,86 @@ impl ParamInfo {
     pub const fn new(name: &'static str, unit: &'static str, rule: Rule) -> Self {
         Self { name, unit, rule }
     }
+
+    /// The same parameter under another name (e.g. a scenario attribute `x` of the child
+    /// element `limits`, `limits.x`), with the same unit and rule.
+    pub const fn renamed(self, name: &'static str) -> Self {
+        Self { name, ..self }
+    }
+
+    /// Check `value` against the rule: the one validator of the limit, used by the
+    /// element, the scenario validation and [`Params::set`].
+    pub fn check(&self, value: f64) -> Result<(), ElementError> {
+        if self.rule.accepts(value) {
+            Ok(())
+        } else {
+            Err(ElementError::OutOfRange {
+                parameter: self.name.into(),
+                value,
+                requirement: self.rule,
+                unit: self.unit,
+            })
+        }
+    }
+}
+
+/// Check every parameter of `infos` (`value(i)` of parameter `i`) against its rule, in
+/// order; the first one that breaks it is the error.
+pub fn check_params(
+    infos: &[ParamInfo],
+    value: impl Fn(usize) -> f64,
+) -> Result<(), ElementError> {
+    infos
+        .iter()
+        .enumerate()
+        .try_for_each(|(i, p)| p.check(value(i)))
+}
+
+/// The parameter called `name` in `infos`, found at compile time (a missing name does not
+/// compile), so that a table elsewhere (the scenario attributes) takes its rule from the
+/// element instead of stating it again.
+pub const fn param(infos: &[ParamInfo], name: &str) -> ParamInfo {
+    let mut i = 0;
+    while i < infos.len() {
+        if str_eq(infos[i].name, name) {
+            return infos[i];
+        }
+        i += 1;
+    }
+    panic!("no parameter of that name")
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The parameters of `parts` one after the other (`N` their total), for elements whose
+/// parameter list depends on their options.
+pub const fn concat_params<const N: usize>(parts: &[&[ParamInfo]]) -> [ParamInfo; N] {
+    let mut out = [ParamInfo::new("", "", Rule::Finite); N];
+    let (mut k, mut i) = (0, 0);
+    while i < parts.len() {
+        let mut j = 0;
+        while j < parts[i].len() {
+            out[k] = parts[i][j];
+            k += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    assert!(k == N, "concat_params: N is not the total length");
+    out
 }
 
 /// A typed handle to one parameter of one element of one model
@@ -162,7 +276,34 @@ pub enum ParamError {
         /// Value given.
         value: f64,
         /// Why.
-        reason: String,
+        reason: ElementError,
+    },
+    /// The element cannot change this parameter once compiled.
+    #[error(
+        "{kind} '{element}': {attribute} = {value}: the element cannot change this parameter after compiling"
+    )]
+    NotSettable {
+        /// Element.
+        element: String,
+        /// Its kind.
+        kind: &'static str,
+        /// Parameter.
+        attribute: &'static str,
+        /// Value given.
+        value: f64,
+    },
+    /// The new value would change what the element attaches to or how many equations it
+    /// adds.
+    #[error("{kind} '{element}': {attribute} = {value}: the change would alter the model's structure")]
+    Structural {
+        /// Element.
+        element: String,
+        /// Its kind.
+        kind: &'static str,
+        /// Parameter.
+        attribute: &'static str,
+        /// Value given.
+        value: f64,
     },
     /// The parameter handle belongs to another model.
     #[error("the parameter handle belongs to another model")]
@@ -220,26 +361,36 @@ impl Params {
                 rule: info.rule.describe(),
             });
         }
-        let rejected = |reason: String| ParamError::Rejected {
-            element: element.clone(),
-            kind,
-            attribute: info.name,
-            value,
-            reason,
+        let attribute = info.name;
+        let Some(new) = old.with_param(id.index, value) else {
+            return Err(ParamError::NotSettable {
+                element,
+                kind,
+                attribute,
+                value,
+            });
         };
-        let new = old.with_param(id.index, value).ok_or_else(|| {
-            rejected("the element cannot change this parameter after compiling".into())
-        })?;
-        new.validate().map_err(|e| rejected(e.to_string()))?;
+        if let Err(reason) = new.validate() {
+            return Err(ParamError::Rejected {
+                element,
+                kind,
+                attribute,
+                value,
+                reason,
+            });
+        }
         // a parameter is a number of a force law: it may not change what the element
         // attaches to or how many equations it adds
         if new.connectivity() != old.connectivity()
             || new.n_multipliers() != old.n_multipliers()
             || new.memory_len() != old.memory_len()
         {
-            return Err(rejected(
-                "the change would alter the model's structure".into(),
-            ));
+            return Err(ParamError::Structural {
+                element,
+                kind,
+                attribute,
+                value,
+            });
         }
         self.elements[id.element.0] = Arc::from(new);
         Ok(())

@@ -795,7 +795,7 @@ pub fn quill_alignment_line(spec: &ModelSpec) -> Result<QuillLine, SpecChainErro
                 CouplingKindSpec::Diaphragm { plate, .. } => CouplingKind::Gear {
                     bending_stiffness: plate
                         .bending_stiffness()
-                        .map_err(|e| unsupported("coupling", name, e))?,
+                        .map_err(|e| unsupported("coupling", name, e.to_string()))?,
                     mancuso: None,
                 },
                 CouplingKindSpec::Flange => unreachable!("a flange joins one station"),

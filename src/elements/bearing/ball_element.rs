@@ -1,4 +1,5 @@
-//! A Hertzian ball bearing ([`BallBearing`], seed 001 eq. 1-3) as a connector between a
+//! A Hertzian ball bearing ([`BallBearing`], the UUV shaft paper eq. 1-3) as a connector
+//! between a
 //! housing marker (A, outer ring; its x axis is the bearing axis) and a shaft marker (B,
 //! inner ring), with the spin about the axis free.
 //!
@@ -10,7 +11,7 @@
 //! element is conservative; its exact Jacobian comes from the bearing's analytic tangent
 //! stiffness lifted into the dual numbers (`F(x) ~ F(x0) - K (x - x0)`, exact to first
 //! order, which is all a first-order dual sees). Optional viscous damping on the
-//! translations (seed 001 eq. 1, `c x'`). The balls stay at fixed azimuths (cage angle).
+//! translations (the UUV shaft paper eq. 1, `c x'`). The balls stay at fixed azimuths (cage angle).
 //!
 //! ```
 //! use driveline::elements::bearing::ball_element::BallBearingElement;
@@ -26,8 +27,8 @@
 use super::hertz_ball::{BallBearing, BearingLoads};
 use crate::elements::coupling::{apply, deflection};
 use crate::math::Real;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{ElementError, Output, ParamInfo, Role, Rule, check_params};
 use nalgebra::Vector3;
 use std::cell::RefCell;
 
@@ -35,6 +36,13 @@ thread_local! {
     /// Per-thread scratch of the ball loads, so evaluation does not allocate.
     static SCRATCH: RefCell<BearingLoads> = RefCell::new(BearingLoads::default());
 }
+
+/// The parameters of a ball bearing element (its geometry is the bearing model's, not a
+/// runtime parameter): the scenario's `damping` and `cage_angle`.
+pub const BALL_BEARING_PARAMS: [ParamInfo; 2] = [
+    ParamInfo::new("damping", "N s/m", Rule::NonNegative),
+    ParamInfo::new("cage_angle", "rad", Rule::Finite),
+];
 
 /// A ball bearing between a housing marker and a shaft marker.
 #[derive(Clone, Debug)]
@@ -78,7 +86,7 @@ impl BallBearingElement {
             cage_angle: 0.0,
         }
     }
-    /// Viscous damping of the translations (N s/m, seed 001 eq. 1).
+    /// Viscous damping of the translations (N s/m, the UUV shaft paper eq. 1).
     pub fn damping(mut self, c: f64) -> Self {
         self.damping = c;
         self
@@ -135,20 +143,32 @@ impl Connector for BallBearingElement {
     fn kind(&self) -> &'static str {
         "ball_bearing"
     }
+    fn role(&self) -> Role {
+        Role::Bearing
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &BALL_BEARING_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0 => self.damping,
+            1 => self.cage_angle,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let b = self.clone();
+        match index {
+            0 => Some(b.damping(value)),
+            1 => Some(b.cage_angle(value)),
+            _ => None,
+        }
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.housing.clone(), self.shaft.clone()]
     }
-    fn validate(&self) -> Result<(), String> {
-        if !(self.damping.is_finite() && self.damping >= 0.0) {
-            return Err(format!(
-                "damping must be finite and >= 0, got {}",
-                self.damping
-            ));
-        }
-        if !self.cage_angle.is_finite() {
-            return Err("cage angle must be finite".into());
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(&BALL_BEARING_PARAMS, |i| self.param(i))
     }
     fn eval<T: Real>(&self, k: &Kinematics<'_, T>, out: &mut ConnectorOut<'_, T>) {
         let (def, f, ft, _, _) = self.generalized(k);

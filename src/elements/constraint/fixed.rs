@@ -2,7 +2,7 @@
 
 use super::{coincident_points, perpendicular_axes};
 use crate::math::Real;
-use crate::model::Output;
+use crate::model::{Output, Role};
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 
 /// Fixed joint between markers whose frames coincide initially.
@@ -11,6 +11,7 @@ pub struct FixedJoint {
     name: String,
     a: String,
     b: String,
+    role: Role,
 }
 
 impl FixedJoint {
@@ -20,7 +21,15 @@ impl FixedJoint {
             name: name.into(),
             a: a.into(),
             b: b.into(),
+            role: Role::Joint,
         }
+    }
+
+    /// The same joint in another role (a flange coupling is a fixed joint in the role of a
+    /// coupling).
+    pub fn with_role(mut self, role: Role) -> Self {
+        self.role = role;
+        self
     }
 }
 
@@ -30,6 +39,9 @@ impl Connector for FixedJoint {
     }
     fn kind(&self) -> &'static str {
         "fixed_joint"
+    }
+    fn role(&self) -> Role {
+        self.role
     }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]

@@ -2,7 +2,7 @@
 
 use super::{coincident_points, perpendicular_axes};
 use crate::math::Real;
-use crate::model::Output;
+use crate::model::{Output, Role};
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
 
 /// Revolute joint about marker A's x axis; B spins freely about its own x axis.
@@ -30,6 +30,9 @@ impl Connector for RevoluteJoint {
     }
     fn kind(&self) -> &'static str {
         "revolute_joint"
+    }
+    fn role(&self) -> Role {
+        Role::Joint
     }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]

@@ -5,8 +5,8 @@
 use crate::elements::torsional_spring::twist_gradient;
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
+use crate::model::{ElementError, Output, ParamInfo, Role, Rule, check_params};
 use nalgebra::Vector3;
 
 /// A spin speed as a function of time.
@@ -34,6 +34,9 @@ impl SpeedProfile {
         }
     }
 }
+
+/// The parameter of a constant prescribed speed (the scenario's `speed` attribute).
+pub const SPEED_PARAMS: [ParamInfo; 1] = [ParamInfo::new("speed", "rad/s", Rule::Finite)];
 
 /// Prescribed angular velocity of marker B relative to marker A about A's x axis.
 #[derive(Clone, Debug)]
@@ -68,6 +71,30 @@ impl Connector for SpeedConstraint {
     fn kind(&self) -> &'static str {
         "speed_constraint"
     }
+    fn role(&self) -> Role {
+        Role::Prescribed
+    }
+    fn params(&self) -> &[ParamInfo] {
+        match self.profile {
+            SpeedProfile::Constant(_) => &SPEED_PARAMS,
+            SpeedProfile::Table(_) => &[],
+        }
+    }
+    fn param(&self, index: usize) -> f64 {
+        match (&self.profile, index) {
+            (SpeedProfile::Constant(w), 0) => *w,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        match (&self.profile, index) {
+            (SpeedProfile::Constant(_), 0) => Some(Self {
+                profile: SpeedProfile::Constant(value),
+                ..self.clone()
+            }),
+            _ => None,
+        }
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]
     }
@@ -80,13 +107,8 @@ impl Connector for SpeedConstraint {
     fn is_time_dependent(&self) -> bool {
         true
     }
-    fn validate(&self) -> Result<(), String> {
-        if let SpeedProfile::Constant(w) = self.profile {
-            if !w.is_finite() {
-                return Err(format!("prescribed speed must be finite, got {w}"));
-            }
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_params(self.params(), |i| self.param(i))
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         let phi = relative_twist(k.marker(0), k.marker(1), &Vector3::x(), 0.0);

@@ -1,4 +1,5 @@
-//! Diaphragm coupling (seed 000, Figs. 28-30): bending stiffness from circular-plate theory
+//! Diaphragm coupling (the couplings paper, Figs. 28-30): bending stiffness from
+//! circular-plate theory
 //! (a thin annular plate clamped at its rim, the hub a rigid inclusion), axial stiffness
 //! from the same plate at rest or tabulated against speed (centrifugal stiffening, Fig. 30).
 //!
@@ -27,11 +28,14 @@
 //! ```
 
 use super::flexible::{AxialLaw, ElasticCore, elastic_connector};
-use super::{KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
+use super::{
+    DIAPHRAGM_PARAMS, DIAPHRAGM_TABLE_PARAMS, KC, TWIST_MEMORY, apply, commit_twist, deflection,
+    init_twist,
+};
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{ElementError, Output, ParamInfo, Rule};
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -52,24 +56,24 @@ pub struct DiaphragmPlate {
 }
 
 impl DiaphragmPlate {
-    fn check(&self) -> Result<f64, String> {
+    fn check(&self) -> Result<f64, ElementError> {
         let (a, b, t) = (self.outer_radius, self.hub_radius, self.thickness);
         if !(a.is_finite() && b.is_finite() && b > 0.0 && b < a) {
-            return Err(format!("need 0 < hub radius < rim radius, got {b} and {a}"));
+            return Err(ElementError::inconsistent(format!(
+                "need 0 < hub radius < rim radius, got {b} and {a}"
+            )));
         }
-        if !(t.is_finite()
-            && t > 0.0
-            && self.youngs_modulus.is_finite()
-            && self.youngs_modulus > 0.0)
-        {
-            return Err("thickness and Young's modulus must be finite and > 0".into());
-        }
-        if !(self.poisson > -1.0 && self.poisson < 0.5) {
-            return Err(format!(
-                "Poisson's ratio {} outside (-1, 0.5)",
-                self.poisson
-            ));
-        }
+        ParamInfo::new("thickness", "m", Rule::Positive).check(t)?;
+        ParamInfo::new("youngs_modulus", "Pa", Rule::Positive).check(self.youngs_modulus)?;
+        ParamInfo::new(
+            "poisson",
+            "",
+            Rule::Between {
+                min: -1.0,
+                max: 0.5,
+            },
+        )
+        .check(self.poisson)?;
         Ok(self.flexural_rigidity())
     }
 
@@ -79,7 +83,7 @@ impl DiaphragmPlate {
     }
 
     /// Axial stiffness of the hub at rest (N/m): load over hub travel.
-    pub fn axial_stiffness(&self) -> Result<f64, String> {
+    pub fn axial_stiffness(&self) -> Result<f64, ElementError> {
         let d = self.check()?;
         let (a, b) = (self.outer_radius, self.hub_radius);
         let p = 1.0 / (2.0 * PI * d); // W = 1
@@ -89,7 +93,9 @@ impl DiaphragmPlate {
         let c = m
             .lu()
             .solve(&nalgebra::Vector2::new(-f(a), -f(b)))
-            .ok_or("singular plate conditions")?;
+            .ok_or(ElementError::Singular {
+                what: "plate conditions",
+            })?;
         let big = |r: f64| {
             p * (0.25 * r * r * r.ln() - 0.25 * r * r) + c[0] * r * r / 4.0 + c[1] * r.ln()
         };
@@ -99,7 +105,7 @@ impl DiaphragmPlate {
 
     /// Coefficients `[A, B, C, E]` of `R(r) = A r + B r^3 + C / r + E r ln r` for a unit
     /// hub tilt.
-    pub fn tilt_solution(&self) -> Result<[f64; 4], String> {
+    pub fn tilt_solution(&self) -> Result<[f64; 4], ElementError> {
         self.check()?;
         let (a, b) = (self.outer_radius, self.hub_radius);
         let row = |r: f64| [r, r.powi(3), 1.0 / r, r * r.ln()];
@@ -112,13 +118,15 @@ impl DiaphragmPlate {
         let x = m
             .lu()
             .solve(&Vector4::new(0.0, 0.0, b, 1.0))
-            .ok_or("singular plate conditions")?;
+            .ok_or(ElementError::Singular {
+                what: "plate conditions",
+            })?;
         Ok([x[0], x[1], x[2], x[3]])
     }
 
     /// Bending (tilt) stiffness of the hub (N m/rad): `2 U / alpha^2` with the plate's
     /// strain energy integrated by 64-point Gauss-Legendre in `ln r` (smooth for any b/a).
-    pub fn bending_stiffness(&self) -> Result<f64, String> {
+    pub fn bending_stiffness(&self) -> Result<f64, ElementError> {
         let d = self.check()?;
         let [ca, cb, cc, ce] = self.tilt_solution()?;
         let nu = self.poisson;
@@ -199,7 +207,7 @@ impl DiaphragmCoupling {
         a: &str,
         b: &str,
         plate: &DiaphragmPlate,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, ElementError> {
         Ok(Self {
             name: name.into(),
             a: a.into(),
@@ -212,7 +220,7 @@ impl DiaphragmCoupling {
         })
     }
     /// Axial stiffness against the coupling's spin speed (the mean of both sides, rad/s;
-    /// N/m, seed 000 Fig. 30) and axial damping (N s/m).
+    /// N/m, the couplings paper, Fig. 30) and axial damping (N s/m).
     pub fn axial_speed_table(mut self, stiffness: Table, damping: f64) -> Self {
         self.core.axial = AxialLaw::SpeedTable { stiffness, damping };
         self
@@ -235,6 +243,13 @@ impl DiaphragmCoupling {
     /// The elastic core.
     pub fn elastic_core(&self) -> &ElasticCore {
         &self.core
+    }
+
+    fn param_infos(&self) -> &'static [ParamInfo] {
+        match self.core.axial {
+            AxialLaw::SpeedTable { .. } => &DIAPHRAGM_TABLE_PARAMS,
+            _ => &DIAPHRAGM_PARAMS,
+        }
     }
 }
 

@@ -1,4 +1,5 @@
-//! Disc (flexible-membrane) coupling: nonlinear axial force-deflection (seed 000, Fig. 31:
+//! Disc (flexible-membrane) coupling: nonlinear axial force-deflection (the couplings paper,
+//! Fig. 31:
 //! "disc couplings exhibit nonlinear characteristics in all modes of vibration"), with linear
 //! radial, bending and torsional spring-dampers. For linear analyses its axial curve enters
 //! through [`super::linearization`].
@@ -13,11 +14,12 @@
 //! ```
 
 use super::flexible::{AxialLaw, ElasticCore, elastic_connector};
-use super::{KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
+use super::linearization::{self, LinearizationError};
+use super::{DISC_PARAMS, KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{Output, ParamInfo};
 
 /// Disc coupling between markers `a` and `b` (A's x axis along the shaft).
 #[derive(Clone, Debug)]
@@ -75,14 +77,18 @@ impl DiscCoupling {
     }
     /// Equivalent axial stiffness (N/m) at an axial amplitude (m): the first-harmonic
     /// gain of the curve ([`super::linearization`]).
-    pub fn equivalent_axial_stiffness(&self, amplitude: f64) -> Result<f64, String> {
+    pub fn equivalent_axial_stiffness(&self, amplitude: f64) -> Result<f64, LinearizationError> {
         let law = |x: f64| self.axial_force(x);
-        super::linearization::equivalent_stiffness(&law, amplitude, 4096)
+        linearization::equivalent_stiffness(&law, amplitude, 4096)
     }
 
     /// The elastic core.
     pub fn elastic_core(&self) -> &ElasticCore {
         &self.core
+    }
+
+    fn param_infos(&self) -> &'static [ParamInfo] {
+        &DISC_PARAMS
     }
 }
 

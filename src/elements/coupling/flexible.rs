@@ -1,5 +1,5 @@
-//! Flexible (elastomeric) coupling: a 6-DOF spring-damper with torsion (seed 001, eq. 4-6),
-//! and the elastic core shared with the disc and diaphragm couplings.
+//! Flexible (elastomeric) coupling: a 6-DOF spring-damper with torsion (the UUV shaft paper,
+//! eq. 4-6), and the elastic core shared with the disc and diaphragm couplings.
 //!
 //! ```
 //! use driveline::elements::coupling::flexible::FlexibleCoupling;
@@ -7,7 +7,7 @@
 //! let mut b = ModelBuilder::new();
 //! b.add_body(RigidBody::new("hub").mass(1.0).inertia_diag([1e-3, 6e-4, 6e-4]));
 //! b.add_marker(Marker::new("g", "ground"));
-//! // the seed-001 coupling: torsion 300 N m/deg, the assumed radial/axial/bending values
+//! // the UUV shaft paper's coupling: torsion 300 N m/deg, the assumed radial/axial/bending values
 //! let k_t = 300.0 * 180.0 / std::f64::consts::PI;
 //! b.add_connector(FlexibleCoupling::new("coupling", "g", "hub").torsion(k_t, 0.0)
 //!     .radial(1.0e6, 0.0).axial(2.0e5, 0.0).bending(2.0e3, 0.0));
@@ -15,11 +15,14 @@
 //! assert_eq!(model.n_dof(), 6);
 //! ```
 
-use super::{Deflection, KC, TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
+use super::{
+    Deflection, ELASTOMERIC_PARAMS, KC, TWIST_MEMORY, apply, check_coefficient_table,
+    commit_twist, deflection, init_twist,
+};
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{ElementError, Output, ParamInfo, check_params};
 use nalgebra::Vector3;
 
 /// The axial law of a coupling.
@@ -27,7 +30,8 @@ use nalgebra::Vector3;
 pub enum AxialLaw {
     /// linear spring-damper
     Linear(KC),
-    /// tabulated restoring force `F(d)` (N vs m, with the sign of `d`; seed 000 Fig. 31)
+    /// tabulated restoring force `F(d)` (N vs m, with the sign of `d`; the couplings paper,
+    /// Fig. 31)
     /// plus viscous damping
     Table {
         /// force-deflection curve
@@ -35,7 +39,8 @@ pub enum AxialLaw {
         /// damping (N s/m)
         damping: f64,
     },
-    /// stiffness tabulated against the spin speed of A (N/m vs rad/s; seed 000 Fig. 30)
+    /// stiffness tabulated against the spin speed of A (N/m vs rad/s; the couplings paper,
+    /// Fig. 30)
     SpeedTable {
         /// stiffness-speed curve
         stiffness: Table,
@@ -58,22 +63,14 @@ impl AxialLaw {
             }
         }
     }
-    fn validate(&self) -> Result<(), String> {
+    /// The axial stiffness table's entries must be >= 0 (the linear law's numbers are
+    /// parameters, checked by their rules).
+    fn validate(&self) -> Result<(), ElementError> {
         match self {
-            AxialLaw::Linear(kc) => kc.validate("axial"),
-            AxialLaw::Table { damping, .. } | AxialLaw::SpeedTable { damping, .. } => {
-                if !(damping.is_finite() && *damping >= 0.0) {
-                    return Err(format!(
-                        "axial damping must be finite and >= 0, got {damping}"
-                    ));
-                }
-                if let AxialLaw::SpeedTable { stiffness, .. } = self
-                    && stiffness.ys().iter().any(|k| *k < 0.0)
-                {
-                    return Err("axial stiffness table has a negative stiffness".into());
-                }
-                Ok(())
+            AxialLaw::SpeedTable { stiffness, .. } => {
+                check_coefficient_table("axial stiffness", "N/m", stiffness.ys())
             }
+            _ => Ok(()),
         }
     }
 }
@@ -103,11 +100,56 @@ impl Default for ElasticCore {
 }
 
 impl ElasticCore {
-    pub(crate) fn validate(&self) -> Result<(), String> {
-        self.axial.validate()?;
-        self.radial.validate("radial")?;
-        self.bending.validate("bending")?;
-        self.torsion.validate("torsion")
+    /// Check the parameters `params` (the owning coupling's) and the axial law.
+    pub(crate) fn validate(&self, params: &[ParamInfo]) -> Result<(), ElementError> {
+        check_params(params, |i| self.value(params[i].name))?;
+        self.axial.validate()
+    }
+
+    /// The value of the spring-damper attribute `name` (`axial_stiffness`, ...,
+    /// `torsional_damping`; NaN if the core has no such number, e.g. the axial stiffness of
+    /// a tabulated law).
+    pub(crate) fn value(&self, name: &str) -> f64 {
+        let kc = |kc: &KC, what: &str| if what == "stiffness" { kc.k } else { kc.c };
+        match name.split_once('_') {
+            Some(("axial", what)) => match &self.axial {
+                AxialLaw::Linear(l) => kc(l, what),
+                AxialLaw::Table { damping, .. } | AxialLaw::SpeedTable { damping, .. }
+                    if what == "damping" =>
+                {
+                    *damping
+                }
+                _ => f64::NAN,
+            },
+            Some(("radial", what)) => kc(&self.radial, what),
+            Some(("bending", what)) => kc(&self.bending, what),
+            Some(("torsional", what)) => kc(&self.torsion, what),
+            _ => f64::NAN,
+        }
+    }
+
+    /// Set the spring-damper attribute `name`; `false` if the core has no such number.
+    pub(crate) fn set(&mut self, name: &str, v: f64) -> bool {
+        let set = |kc: &mut KC, what: &str| match what {
+            "stiffness" => kc.k = v,
+            _ => kc.c = v,
+        };
+        match name.split_once('_') {
+            Some(("axial", what)) => match &mut self.axial {
+                AxialLaw::Linear(l) => set(l, what),
+                AxialLaw::Table { damping, .. } | AxialLaw::SpeedTable { damping, .. }
+                    if what == "damping" =>
+                {
+                    *damping = v
+                }
+                _ => return false,
+            },
+            Some(("radial", what)) => set(&mut self.radial, what),
+            Some(("bending", what)) => set(&mut self.bending, what),
+            Some(("torsional", what)) => set(&mut self.torsion, what),
+            _ => return false,
+        }
+        true
     }
 
     /// Generalized forces `(F_d, f_tilt, m_twist)`.
@@ -147,9 +189,9 @@ impl ElasticCore {
 }
 
 /// Flexible coupling between markers `a` (driving side) and `b` (driven side), A's x axis
-/// along the shaft. Seed 001 eq. 4-6 with the seed's axes mapped to A's: the seed's radial
-/// `k_x = k_y` is our y and z, its axial `k_z` our x, its `k_theta_x = k_theta_y` our
-/// bending on the tilt, its `k_theta_z` our torsion.
+/// along the shaft. The UUV shaft paper's eq. 4-6 with the paper's axes mapped to A's: its
+/// radial `k_x = k_y` is our y and z, its axial `k_z` our x, its `k_theta_x = k_theta_y`
+/// our bending on the tilt, its `k_theta_z` our torsion.
 #[derive(Clone, Debug)]
 pub struct FlexibleCoupling {
     name: String,
@@ -168,11 +210,11 @@ impl FlexibleCoupling {
             core: ElasticCore::default(),
         }
     }
-    /// From seed 001's diagonals (eq. 4-5) in the seed's order
+    /// From the UUV shaft paper's diagonals (eq. 4-5) in the paper's order
     /// `[k_x, k_y, k_z, k_theta_x, k_theta_y, k_theta_z]` (radial, radial, axial, bending,
-    /// bending, torsion), SI units. The seed requires `k_x = k_y`, `k_theta_x = k_theta_y`
+    /// bending, torsion), SI units. The paper requires `k_x = k_y`, `k_theta_x = k_theta_y`
     /// (and the same for damping); unequal values are rejected when the model compiles.
-    pub fn from_seed001_diagonals(name: &str, a: &str, b: &str, k: [f64; 6], c: [f64; 6]) -> Self {
+    pub fn from_uuv_paper_diagonals(name: &str, a: &str, b: &str, k: [f64; 6], c: [f64; 6]) -> Self {
         let mut s = Self::new(name, a, b);
         s.core = ElasticCore {
             axial: AxialLaw::Linear(KC::new(k[2], c[2])),
@@ -216,7 +258,8 @@ impl FlexibleCoupling {
     }
 }
 
-/// The connector body shared by the couplings built on [`ElasticCore`].
+/// The connector body shared by the couplings built on [`ElasticCore`]; the type provides
+/// `fn param_infos(&self) -> &'static [ParamInfo]` (its spring-dampers of the core).
 macro_rules! elastic_connector {
     ($ty:ty, $kind:literal) => {
         impl Connector for $ty {
@@ -226,14 +269,30 @@ macro_rules! elastic_connector {
             fn kind(&self) -> &'static str {
                 $kind
             }
+            fn role(&self) -> crate::model::Role {
+                super::ROLE
+            }
+            fn params(&self) -> &[crate::model::ParamInfo] {
+                self.param_infos()
+            }
+            fn param(&self, index: usize) -> f64 {
+                self.param_infos()
+                    .get(index)
+                    .map_or(f64::NAN, |p| self.core.value(p.name))
+            }
+            fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+                let name = self.param_infos().get(index)?.name;
+                let mut c = self.clone();
+                c.core.set(name, value).then_some(c)
+            }
             fn markers(&self) -> Vec<String> {
                 vec![self.a.clone(), self.b.clone()]
             }
             fn memory_len(&self) -> usize {
                 TWIST_MEMORY
             }
-            fn validate(&self) -> Result<(), String> {
-                self.core.validate()
+            fn validate(&self) -> Result<(), crate::model::ElementError> {
+                self.core.validate(self.param_infos())
             }
             fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
                 init_twist(k, mem);
@@ -253,5 +312,11 @@ macro_rules! elastic_connector {
     };
 }
 pub(crate) use elastic_connector;
+
+impl FlexibleCoupling {
+    fn param_infos(&self) -> &'static [ParamInfo] {
+        &ELASTOMERIC_PARAMS
+    }
+}
 
 elastic_connector!(FlexibleCoupling, "flexible_coupling");

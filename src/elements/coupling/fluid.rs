@@ -1,4 +1,5 @@
-//! Fluid (hydraulic) coupling (seed 000, "Modeling of hydraulic couplings", Figs. 33-34):
+//! Fluid (hydraulic) coupling (the couplings paper, "Modeling of hydraulic couplings",
+//! Figs. 33-34):
 //! the impeller and the runner are two lumped inertias (two bodies of the model) joined by
 //! a torsional spring and damper in parallel whose coefficients depend on speed; the
 //! coupling transmits no bending, shear or axial load ("the driving and driven ends are
@@ -6,7 +7,7 @@
 //!
 //! The spring acts on the twist relative to a steady slip `s0` (rad/s) of the operating
 //! point, `phi - phi_0 - s0 t`, and the damper on `phi' - s0`: the linear dynamic model of
-//! the coupling about its operating point (Draminsky's coefficients, seed 000 Ref. 39); the
+//! the coupling about its operating point (Draminsky's coefficients, the couplings paper's Ref. 39); the
 //! mean torque is carried by the spring at a constant offset. The speed that selects the
 //! coefficients is the impeller's spin (`SpeedSource::Input`, the abscissa of Figs. 33-34)
 //! or the slip speed (`SpeedSource::Slip`).
@@ -21,17 +22,23 @@
 //! assert_eq!(pts.len(), 3);
 //! ```
 
-use super::{TWIST_MEMORY, apply, commit_twist, deflection, init_twist};
+use super::{
+    FLUID_PARAMS, ROLE, TWIST_MEMORY, apply, check_coefficient_table, commit_twist, deflection,
+    init_twist,
+};
 use crate::math::Real;
 use crate::math::table::Table;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{ElementError, Output, ParamInfo, Role, check_params};
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
-/// The speed that selects the coefficients.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The speed that selects the coefficients (the scenario's `speed_source="input|slip"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum SpeedSource {
-    /// |spin of the impeller (marker A) about its axis|
+    /// |spin of the impeller (marker A) about its axis| (the abscissa of the couplings
+    /// paper's Figs. 33-34)
     Input,
     /// |relative spin (slip) of the runner|
     Slip,
@@ -104,6 +111,24 @@ impl Connector for FluidCoupling {
     fn kind(&self) -> &'static str {
         "fluid_coupling"
     }
+    fn role(&self) -> Role {
+        ROLE
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &FLUID_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        match index {
+            0 => self.slip,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        (index == 0).then(|| Self {
+            slip: value,
+            ..self.clone()
+        })
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]
     }
@@ -113,20 +138,10 @@ impl Connector for FluidCoupling {
     fn is_time_dependent(&self) -> bool {
         self.slip != 0.0
     }
-    fn validate(&self) -> Result<(), String> {
-        if self
-            .stiffness
-            .ys()
-            .iter()
-            .chain(self.damping.ys())
-            .any(|v| *v < 0.0)
-        {
-            return Err("stiffness and damping tables must be >= 0".into());
-        }
-        if !self.slip.is_finite() {
-            return Err("slip must be finite".into());
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        check_coefficient_table("stiffness", "N m/rad", self.stiffness.ys())?;
+        check_coefficient_table("damping", "N m s/rad", self.damping.ys())?;
+        check_params(&FLUID_PARAMS, |i| self.param(i))
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         init_twist(k, mem);

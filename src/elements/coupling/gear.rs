@@ -1,4 +1,5 @@
-//! Gear (dental) coupling (seed 000, "Modeling of gear couplings", Figs. 24-26): a moment
+//! Gear (dental) coupling (the couplings paper, "Modeling of gear couplings", Figs. 24-26): a
+//! moment
 //! release with a lumped bending spring, Mancuso's friction moments under misalignment,
 //! torsional backlash between hub and sleeve teeth, and axial friction lock-up or sliding.
 //!
@@ -18,7 +19,7 @@
 //!   tooth friction force of the transmitted torque). While `|k_a (d - s)| <= F_f` the
 //!   teeth are locked; beyond, they slide at the capacity, and the slip `s` is updated by a
 //!   return mapping at every accepted step (element memory). Sliding occurs "so long as the
-//!   axial force is larger than the frictional force" (seed 000).
+//!   axial force is larger than the frictional force" (the couplings paper).
 //! - **Radial**: the teeth carry shear: a stiff radial spring.
 //!
 //! ```
@@ -33,13 +34,34 @@
 //! assert_eq!(g.friction_capacity(1000.0), 0.1 * 1000.0 / (0.1 * 20f64.to_radians().cos()));
 //! ```
 
+use super::linearization::{self, LinearizationError};
 use super::{
-    KC, MancusoParams, TWIST_MEMORY, apply, commit_twist, deflection, init_twist, mancuso_generic,
+    AXIAL_FRICTION_PARAMS, GEAR_COUPLING_PARAMS, KC, MANCUSO_PARAMS, MancusoParams, ROLE,
+    TWIST_MEMORY, apply, commit_twist, deflection, init_twist, mancuso_generic,
 };
 use crate::math::Real;
-use crate::model::Output;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::params::concat_params;
+use crate::model::{ElementError, Output, ParamInfo, Role, check_params};
 use nalgebra::Vector3;
+
+/// The parameters of a gear coupling with axial friction.
+const WITH_AXIAL: [ParamInfo; 14] = concat_params(&[&GEAR_COUPLING_PARAMS, &AXIAL_FRICTION_PARAMS]);
+/// The parameters of a gear coupling with Mancuso's moments.
+const WITH_MANCUSO: [ParamInfo; 13] = concat_params(&[&GEAR_COUPLING_PARAMS, &MANCUSO_PARAMS]);
+/// The parameters of a gear coupling with both.
+const WITH_BOTH: [ParamInfo; 19] =
+    concat_params(&[&GEAR_COUPLING_PARAMS, &AXIAL_FRICTION_PARAMS, &MANCUSO_PARAMS]);
+
+/// A backlash needs a smoothing sharpness > 0 (the dead zone is smoothed).
+pub fn check_backlash(backlash: f64, smoothing: f64) -> Result<(), ElementError> {
+    if backlash > 0.0 && !(smoothing > 0.0) {
+        return Err(ElementError::inconsistent(
+            "a backlash needs a smoothing sharpness > 0 (the dead zone is smoothed)",
+        ));
+    }
+    Ok(())
+}
 
 /// Axial lock-up and sliding parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -159,13 +181,98 @@ impl GearCoupling {
     }
 
     /// Equivalent torsional stiffness (N m/rad) at a twist amplitude `amplitude` (rad),
-    /// the first-harmonic gain of the backlash law ([`super::linearization`], seed 000
-    /// "Nonlinear systems"): `k_t` far outside the backlash, 0 inside it.
-    pub fn equivalent_torsional_stiffness(&self, amplitude: f64) -> Result<f64, String> {
+    /// the first-harmonic gain of the backlash law ([`super::linearization`], the couplings
+    /// paper, "Nonlinear systems"): `k_t` far outside the backlash, 0 inside it.
+    pub fn equivalent_torsional_stiffness(
+        &self,
+        amplitude: f64,
+    ) -> Result<f64, LinearizationError> {
         let h = 0.5 * self.backlash;
         let (k, eps) = (self.torsion.k, self.smoothing);
         let law = move |x: f64| k * dead_zone(x, h, eps).0;
-        super::linearization::equivalent_stiffness(&law, amplitude, 4096)
+        linearization::equivalent_stiffness(&law, amplitude, 4096)
+    }
+
+    /// The value of parameter `name` (of [`GEAR_COUPLING_PARAMS`], [`AXIAL_FRICTION_PARAMS`]
+    /// or [`MANCUSO_PARAMS`]); NaN if the coupling has no such number.
+    fn value(&self, name: &str) -> f64 {
+        let kc = |kc: &KC, what: &str| if what == "stiffness" { kc.k } else { kc.c };
+        if let Some(what) = name.strip_prefix("axial_friction.") {
+            let Some(a) = self.axial else {
+                return f64::NAN;
+            };
+            return match what {
+                "stiffness" => a.k,
+                "damping" => a.c,
+                "friction" => a.mu,
+                "pitch_radius" => a.radius,
+                "pressure_angle" => a.pressure_angle,
+                "friction_force" => a.f0,
+                _ => f64::NAN,
+            };
+        }
+        if let Some(what) = name.strip_prefix("mancuso.") {
+            let Some((p, psi_s)) = self.mancuso else {
+                return f64::NAN;
+            };
+            return match what {
+                "friction" => p.mu,
+                "pitch_radius" => p.pitch_radius,
+                "contact_angle" => p.contact_angle,
+                "crown_radius" => p.crown_radius,
+                "sharpness" => psi_s,
+                _ => f64::NAN,
+            };
+        }
+        match name.split_once('_') {
+            Some(("radial", what)) => kc(&self.radial, what),
+            Some(("bending", what)) => kc(&self.bending, what),
+            Some(("torsional", what)) => kc(&self.torsion, what),
+            _ if name == "backlash" => self.backlash,
+            _ if name == "smoothing" => self.smoothing,
+            _ => f64::NAN,
+        }
+    }
+
+    /// A copy with parameter `name` set to `v` (`None` if it has no such number).
+    fn with_value(&self, name: &str, v: f64) -> Option<Self> {
+        let mut c = self.clone();
+        let set = |kc: &mut KC, what: &str| match what {
+            "stiffness" => kc.k = v,
+            _ => kc.c = v,
+        };
+        if let Some(what) = name.strip_prefix("axial_friction.") {
+            let a = c.axial.as_mut()?;
+            match what {
+                "stiffness" => a.k = v,
+                "damping" => a.c = v,
+                "friction" => a.mu = v,
+                "pitch_radius" => a.radius = v,
+                "pressure_angle" => a.pressure_angle = v,
+                "friction_force" => a.f0 = v,
+                _ => return None,
+            }
+        } else if let Some(what) = name.strip_prefix("mancuso.") {
+            let (p, psi_s) = c.mancuso.as_mut()?;
+            match what {
+                "friction" => p.mu = v,
+                "pitch_radius" => p.pitch_radius = v,
+                "contact_angle" => p.contact_angle = v,
+                "crown_radius" => p.crown_radius = v,
+                "sharpness" => *psi_s = v,
+                _ => return None,
+            }
+        } else {
+            match (name.split_once('_'), name) {
+                (Some(("radial", what)), _) => set(&mut c.radial, what),
+                (Some(("bending", what)), _) => set(&mut c.bending, what),
+                (Some(("torsional", what)), _) => set(&mut c.torsion, what),
+                (_, "backlash") => c.backlash = v,
+                (_, "smoothing") => c.smoothing = v,
+                _ => return None,
+            }
+        }
+        Some(c)
     }
 
     /// `(torque on B, slope of the dead zone)` about the axis.
@@ -232,54 +339,35 @@ impl Connector for GearCoupling {
     fn kind(&self) -> &'static str {
         "gear_coupling"
     }
+    fn role(&self) -> Role {
+        ROLE
+    }
+    fn params(&self) -> &[ParamInfo] {
+        match (self.axial.is_some(), self.mancuso.is_some()) {
+            (false, false) => &GEAR_COUPLING_PARAMS,
+            (true, false) => &WITH_AXIAL,
+            (false, true) => &WITH_MANCUSO,
+            (true, true) => &WITH_BOTH,
+        }
+    }
+    fn param(&self, index: usize) -> f64 {
+        self.params()
+            .get(index)
+            .map_or(f64::NAN, |p| self.value(p.name))
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        self.with_value(self.params().get(index)?.name, value)
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.a.clone(), self.b.clone()]
     }
     fn memory_len(&self) -> usize {
         TWIST_MEMORY + 1 // + axial slip (m)
     }
-    fn validate(&self) -> Result<(), String> {
-        self.radial.validate("radial")?;
-        self.bending.validate("bending")?;
-        self.torsion.validate("torsion")?;
-        if !(self.backlash.is_finite() && self.backlash >= 0.0) {
-            return Err(format!(
-                "backlash must be finite and >= 0, got {}",
-                self.backlash
-            ));
-        }
-        if !(self.smoothing.is_finite() && self.smoothing >= 0.0)
-            || (self.backlash > 0.0 && self.smoothing == 0.0)
-        {
-            return Err(format!(
-                "backlash smoothing must be finite, >= 0 and > 0 with backlash, got {}",
-                self.smoothing
-            ));
-        }
-        if let Some(a) = self.axial {
-            let ok = a.k.is_finite()
-                && a.k > 0.0
-                && a.c.is_finite()
-                && a.c >= 0.0
-                && a.mu.is_finite()
-                && a.mu >= 0.0
-                && a.radius.is_finite()
-                && a.radius > 0.0
-                && a.pressure_angle.is_finite()
-                && a.pressure_angle.abs() < 1.5
-                && a.f0.is_finite()
-                && a.f0 >= 0.0;
-            if !ok {
-                return Err(format!("invalid axial friction parameters {a:?}"));
-            }
-        }
-        if let Some((p, s)) = &self.mancuso {
-            p.validate()?;
-            if !(s.is_finite() && *s > 0.0) {
-                return Err(format!("Mancuso sharpness angle must be > 0, got {s}"));
-            }
-        }
-        Ok(())
+    fn validate(&self) -> Result<(), ElementError> {
+        let params = self.params();
+        check_params(params, |i| self.value(params[i].name))?;
+        check_backlash(self.backlash, self.smoothing)
     }
     fn init_memory(&self, k: &Kinematics<'_, f64>, mem: &mut [f64]) {
         init_twist(k, mem);

@@ -1,4 +1,4 @@
-//! Equivalent linearisation of nonlinear couplings for linear analyses (seed 000,
+//! Equivalent linearisation of nonlinear couplings for linear analyses (the couplings paper,
 //! "Nonlinear systems"): "a stiffness is assumed corresponding to a specific element
 //! displacement; the calculation is performed, and if the resulting displacement differs
 //! from that assumed, a new stiffness is selected corresponding to the computed response
@@ -15,7 +15,7 @@
 //! [`iterate`] closes the loop: given the linear analysis `A(k)` (e.g. a transfer-matrix
 //! forced response with the coupling as a spring `k`), it finds the self-consistent `k`,
 //! `k = k_eq(A(k))`, by a secant iteration on `k_eq(A(k)) - k` safeguarded by the plain
-//! substitution the seed describes.
+//! substitution the paper describes.
 //!
 //! ```
 //! use driveline::elements::coupling::linearization::{equivalent_stiffness, iterate, IterateOptions};
@@ -29,26 +29,78 @@
 //! assert!((sol.amplitude * (sol.stiffness - w2).abs() - 10.0).abs() < 1e-6);
 //! ```
 
+use crate::model::{ElementError, ParamInfo, Rule};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+
+/// Why an equivalent linearisation fails.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LinearizationError {
+    /// An input out of range (amplitude, quadrature points, initial stiffness).
+    #[error(transparent)]
+    Input(#[from] ElementError),
+    /// The law is not finite at a point of the cycle.
+    #[error("the law is not finite at x = {x}")]
+    LawNotFinite {
+        /// The deflection.
+        x: f64,
+    },
+    /// The linear analysis failed at a stiffness.
+    #[error("linear analysis at k = {stiffness}: {reason}")]
+    Analysis {
+        /// The stiffness it was run with.
+        stiffness: f64,
+        /// Its error.
+        reason: String,
+    },
+    /// The linear analysis gave an amplitude that is not finite and positive.
+    #[error("linear analysis at k = {stiffness} gave amplitude {amplitude}")]
+    BadAmplitude {
+        /// The stiffness it was run with.
+        stiffness: f64,
+        /// The amplitude.
+        amplitude: f64,
+    },
+    /// No self-consistent stiffness within the iteration limit.
+    #[error(
+        "equivalent linearisation did not converge in {iterations} iterations (last k = {stiffness}, amplitude {amplitude})"
+    )]
+    NoConvergence {
+        /// The limit.
+        iterations: usize,
+        /// The last stiffness.
+        stiffness: f64,
+        /// Its amplitude.
+        amplitude: f64,
+    },
+}
 
 /// First-harmonic equivalent stiffness of `law` at amplitude `a` (> 0), by the
 /// trapezoidal rule on `n` points of the period (spectrally accurate for smooth laws; for
 /// laws with kinks, e.g. tables and dead zones, the error falls as `1/n^2`).
-pub fn equivalent_stiffness(law: &dyn Fn(f64) -> f64, a: f64, n: usize) -> Result<f64, String> {
-    if !(a.is_finite() && a > 0.0) {
-        return Err(format!("amplitude must be finite and > 0, got {a}"));
-    }
-    if n < 8 {
-        return Err("at least 8 quadrature points".into());
-    }
+pub fn equivalent_stiffness(
+    law: &dyn Fn(f64) -> f64,
+    a: f64,
+    n: usize,
+) -> Result<f64, LinearizationError> {
+    ParamInfo::new("amplitude", "", Rule::Positive).check(a)?;
+    ParamInfo::new(
+        "quadrature points",
+        "",
+        Rule::Within {
+            min: 8.0,
+            max: f64::MAX,
+        },
+    )
+    .check(n as f64)?;
     let mut s = 0.0;
     for i in 0..n {
         let t = 2.0 * PI * (i as f64 + 0.5) / n as f64;
         let st = t.sin();
         let f = law(a * st);
         if !f.is_finite() {
-            return Err(format!("the law is not finite at x = {}", a * st));
+            return Err(LinearizationError::LawNotFinite { x: a * st });
         }
         s += f * st;
     }
@@ -93,16 +145,18 @@ pub fn iterate<E: std::fmt::Display>(
     mut analysis: impl FnMut(f64) -> Result<f64, E>,
     k0: f64,
     opts: &IterateOptions,
-) -> Result<Linearized, String> {
-    if !(k0.is_finite() && k0 > 0.0) {
-        return Err(format!(
-            "initial stiffness must be finite and > 0, got {k0}"
-        ));
-    }
-    let mut g = |k: f64| -> Result<(f64, f64), String> {
-        let a = analysis(k).map_err(|e| format!("linear analysis at k = {k}: {e}"))?;
+) -> Result<Linearized, LinearizationError> {
+    ParamInfo::new("initial stiffness", "", Rule::Positive).check(k0)?;
+    let mut g = |k: f64| -> Result<(f64, f64), LinearizationError> {
+        let a = analysis(k).map_err(|e| LinearizationError::Analysis {
+            stiffness: k,
+            reason: e.to_string(),
+        })?;
         if !(a.is_finite() && a > 0.0) {
-            return Err(format!("linear analysis at k = {k} gave amplitude {a}"));
+            return Err(LinearizationError::BadAmplitude {
+                stiffness: k,
+                amplitude: a,
+            });
         }
         Ok((equivalent_stiffness(law, a, opts.quadrature)?, a))
     };
@@ -135,8 +189,9 @@ pub fn iterate<E: std::fmt::Display>(
         r_prev = r;
         k = next;
     }
-    Err(format!(
-        "equivalent linearisation did not converge in {} iterations (last k = {k}, amplitude {a})",
-        opts.max_iterations
-    ))
+    Err(LinearizationError::NoConvergence {
+        iterations: opts.max_iterations,
+        stiffness: k,
+        amplitude: a,
+    })
 }

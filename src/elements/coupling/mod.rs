@@ -1,8 +1,8 @@
-//! Shaft couplings (seed 000, "Modeling of ... couplings"; seed 001, eq. 4-6) as
-//! connectors between two markers, A on the driving side and B on the driven side, with
-//! A's x axis along the shaft:
-//! - [`flexible::FlexibleCoupling`]: elastomeric 6-DOF spring-damper (seed 001 eq. 4-6),
-//!   torsion included;
+//! Shaft couplings (the couplings paper, "Modeling of ... couplings"; the UUV shaft paper,
+//! eq. 4-6) as connectors between two markers, A on the driving side and B on the driven
+//! side, with A's x axis along the shaft:
+//! - [`flexible::FlexibleCoupling`]: elastomeric 6-DOF spring-damper (the UUV shaft paper
+//!   eq. 4-6), torsion included;
 //! - [`gear::GearCoupling`]: dental coupling, moment release with a lumped bending spring,
 //!   Mancuso's friction moments (Fig. 24), torsional backlash, axial friction lock-up or
 //!   sliding;
@@ -15,7 +15,13 @@
 //! A rigid flange is the engine's [`FixedJoint`](crate::elements::constraint::fixed::FixedJoint)
 //! in the multibody model; for beam and transfer-matrix models [`FlangeEquivalent`] gives
 //! the reduced-diameter segment with the lost mass added back (Fig. 21). Nonlinear couplings
-//! enter linear analyses through [`linearization`] (seed 000, "Nonlinear systems").
+//! enter linear analyses through [`linearization`] (the couplings paper, "Nonlinear
+//! systems").
+//!
+//! Every coupling reports [`Role::Coupling`] and exposes its linear spring-dampers (and
+//! the other numbers of its law) as parameters named as the scenario's `<coupling>`
+//! attributes ([`ELASTOMERIC_PARAMS`], ...); tables and the diaphragm's plate (from which
+//! its stiffnesses are derived) are not runtime parameters.
 //!
 //! # Kinematics shared by the couplings
 //! Deflections are measured in A's frame: translation `d = R_A^T (p_B - p_A)`; tilt
@@ -38,8 +44,102 @@ pub mod linearization;
 use crate::elements::torsional_spring::twist_gradient;
 use crate::math::Real;
 use crate::model::connector::{Kinematics, MarkerKin, relative_twist};
+use crate::model::{ElementError, ParamInfo, Role, Rule, check_params};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// The role of every coupling.
+pub(crate) const ROLE: Role = Role::Coupling;
+
+const AXIAL_K: ParamInfo = ParamInfo::new("axial_stiffness", "N/m", Rule::NonNegative);
+const AXIAL_C: ParamInfo = ParamInfo::new("axial_damping", "N s/m", Rule::NonNegative);
+const RADIAL_K: ParamInfo = ParamInfo::new("radial_stiffness", "N/m", Rule::NonNegative);
+const RADIAL_C: ParamInfo = ParamInfo::new("radial_damping", "N s/m", Rule::NonNegative);
+const BENDING_K: ParamInfo = ParamInfo::new("bending_stiffness", "N m/rad", Rule::NonNegative);
+const BENDING_C: ParamInfo = ParamInfo::new("bending_damping", "N m s/rad", Rule::NonNegative);
+const TORSION_K: ParamInfo = ParamInfo::new("torsional_stiffness", "N m/rad", Rule::NonNegative);
+const TORSION_C: ParamInfo = ParamInfo::new("torsional_damping", "N m s/rad", Rule::NonNegative);
+
+/// The parameters of an elastomeric (flexible) coupling: its four spring-damper pairs.
+pub const ELASTOMERIC_PARAMS: [ParamInfo; 8] = [
+    AXIAL_K, AXIAL_C, RADIAL_K, RADIAL_C, BENDING_K, BENDING_C, TORSION_K, TORSION_C,
+];
+/// The parameters of a disc coupling (its axial stiffness is the table).
+pub const DISC_PARAMS: [ParamInfo; 7] = [
+    AXIAL_C, RADIAL_K, RADIAL_C, BENDING_K, BENDING_C, TORSION_K, TORSION_C,
+];
+/// The parameters of a diaphragm coupling with the plate's axial stiffness (its bending
+/// and axial stiffness come from the plate).
+pub const DIAPHRAGM_PARAMS: [ParamInfo; 5] = [RADIAL_K, RADIAL_C, BENDING_C, TORSION_K, TORSION_C];
+/// The parameters of a diaphragm coupling with an axial stiffness-speed table.
+pub const DIAPHRAGM_TABLE_PARAMS: [ParamInfo; 6] =
+    [AXIAL_C, RADIAL_K, RADIAL_C, BENDING_C, TORSION_K, TORSION_C];
+/// The parameters of a gear coupling's teeth: shear, bending release, torsion and backlash.
+pub const GEAR_COUPLING_PARAMS: [ParamInfo; 8] = [
+    RADIAL_K,
+    RADIAL_C,
+    BENDING_K,
+    BENDING_C,
+    TORSION_K,
+    TORSION_C,
+    ParamInfo::new("backlash", "rad", Rule::NonNegative),
+    ParamInfo::new("smoothing", "rad", Rule::NonNegative),
+];
+/// The parameters of a gear coupling's axial lock-up and sliding (the scenario's
+/// `<axial_friction>` child).
+pub const AXIAL_FRICTION_PARAMS: [ParamInfo; 6] = [
+    ParamInfo::new("axial_friction.stiffness", "N/m", Rule::Positive),
+    ParamInfo::new("axial_friction.damping", "N s/m", Rule::NonNegative),
+    ParamInfo::new("axial_friction.friction", "", Rule::NonNegative),
+    ParamInfo::new("axial_friction.pitch_radius", "m", Rule::Positive),
+    ParamInfo::new(
+        "axial_friction.pressure_angle",
+        "rad",
+        Rule::HalfOpen {
+            min: 0.0,
+            max: FRAC_PI_2,
+        },
+    ),
+    ParamInfo::new("axial_friction.friction_force", "N", Rule::NonNegative),
+];
+/// The parameters of Mancuso's moments (the scenario's `<mancuso>` child): the four of
+/// [`MancusoParams`], then the switch-on sharpness angle.
+pub const MANCUSO_PARAMS: [ParamInfo; 5] = [
+    ParamInfo::new("mancuso.friction", "", Rule::NonNegative),
+    ParamInfo::new("mancuso.pitch_radius", "m", Rule::Positive),
+    ParamInfo::new(
+        "mancuso.contact_angle",
+        "rad",
+        Rule::Within {
+            min: 0.0,
+            max: 2.0 * PI,
+        },
+    ),
+    ParamInfo::new("mancuso.crown_radius", "m", Rule::NonNegative),
+    ParamInfo::new("mancuso.sharpness", "rad", Rule::Positive),
+];
+/// The parameter of a fluid coupling (its coefficients are tables against speed).
+pub const FLUID_PARAMS: [ParamInfo; 1] = [ParamInfo::new("slip", "rad/s", Rule::Finite)];
+
+/// Every entry of a coefficient table (a stiffness or damping against speed) must be >= 0:
+/// `what` names the table's quantity (e.g. "axial stiffness"), `unit` its unit.
+pub fn check_coefficient_table(
+    what: &str,
+    unit: &'static str,
+    values: &[f64],
+) -> Result<(), ElementError> {
+    let entry = ParamInfo::new("", unit, Rule::NonNegative);
+    match values.iter().find(|v| !entry.rule.accepts(**v)) {
+        Some(v) => Err(ElementError::OutOfRange {
+            parameter: format!("{what} table entry"),
+            value: *v,
+            requirement: entry.rule,
+            unit,
+        }),
+        None => Ok(()),
+    }
+}
 
 /// Deflections of B relative to A and their rates, in A's frame.
 #[derive(Clone, Copy, Debug)]
@@ -155,15 +255,6 @@ impl KC {
     pub fn new(k: f64, c: f64) -> Self {
         Self { k, c }
     }
-    pub(crate) fn validate(&self, what: &str) -> Result<(), String> {
-        if !(self.k.is_finite() && self.k >= 0.0 && self.c.is_finite() && self.c >= 0.0) {
-            return Err(format!(
-                "{what}: stiffness and damping must be finite and >= 0, got {} and {}",
-                self.k, self.c
-            ));
-        }
-        Ok(())
-    }
     /// `-(k x + c v)`.
     #[inline]
     pub(crate) fn force<T: Real>(&self, x: T, v: T) -> T {
@@ -171,7 +262,7 @@ impl KC {
     }
 }
 
-/// Mancuso's moments of a misaligned gear (dental) coupling (seed 000, Fig. 24):
+/// Mancuso's moments of a misaligned gear (dental) coupling (the couplings paper, Fig. 24):
 /// `M_y = (M_x / R) ((mu / 3) R sin(chi/2) cos psi + R_c sin psi)` in the plane of the
 /// misalignment and
 /// `M_z = M_x (sin psi + mu cos psi) sqrt(R^2 - (R/3 sin(chi/2))^2) / (R (cos psi - mu sin psi))`
@@ -213,21 +304,20 @@ pub struct MancusoParams {
 }
 
 impl MancusoParams {
-    pub(crate) fn validate(&self) -> Result<(), String> {
-        let ok = self.mu.is_finite()
-            && self.mu >= 0.0
-            && self.pitch_radius.is_finite()
-            && self.pitch_radius > 0.0
-            && self.contact_angle.is_finite()
-            && self.contact_angle >= 0.0
-            && self.contact_angle <= 2.0 * std::f64::consts::PI
-            && self.crown_radius.is_finite()
-            && self.crown_radius >= 0.0;
-        if ok {
-            Ok(())
-        } else {
-            Err(format!("invalid Mancuso parameters {self:?}"))
-        }
+    /// Its values in the order of [`MANCUSO_PARAMS`] (the first four).
+    pub(crate) fn values(&self) -> [f64; 4] {
+        [
+            self.mu,
+            self.pitch_radius,
+            self.contact_angle,
+            self.crown_radius,
+        ]
+    }
+
+    /// Check the parameters against their rules ([`MANCUSO_PARAMS`]).
+    pub fn validate(&self) -> Result<(), ElementError> {
+        let v = self.values();
+        check_params(MANCUSO_PARAMS.split_at(4).0, |i| v[i])
     }
 }
 
@@ -248,14 +338,15 @@ pub(crate) fn mancuso_generic<T: Real>(
     (my, mz)
 }
 
-/// A rigid flange coupling for beam and transfer-matrix models (seed 000, Fig. 21): an
+/// A rigid flange coupling for beam and transfer-matrix models (the couplings paper, Fig.
+/// 21): an
 /// equivalent shaft segment of reduced diameter over the flange length, which carries the
 /// flange's effective stiffness, with the mass the reduction removes added back as two
 /// equal lumped masses at the segment ends (statically equivalent: same total and centre).
 ///
-/// The effective diameter ratio (seed 000 Fig. 22, from the FLANGE program, applies to
-/// solid shafts of equal diameter under Ref. (11) proportions) is an input: the figure's
-/// data are not in the seed.
+/// The effective diameter ratio (the couplings paper, Fig. 22, from the FLANGE program,
+/// applies to solid shafts of equal diameter under Ref. (11) proportions) is an input: the
+/// figure's data are not in the paper's text.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FlangeEquivalent {
     /// diameter of the equivalent segment (m)
@@ -279,24 +370,21 @@ impl FlangeEquivalent {
         flange_length: f64,
         effective_ratio: f64,
         density: f64,
-    ) -> Result<Self, String> {
-        let pos = |n: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{n} must be finite and > 0, got {v}"))
-            }
-        };
-        pos("shaft diameter", shaft_diameter)?;
-        pos("flange diameter", flange_diameter)?;
-        pos("flange length", flange_length)?;
-        pos("effective diameter ratio", effective_ratio)?;
-        pos("density", density)?;
+    ) -> Result<Self, ElementError> {
+        for (name, unit, v) in [
+            ("shaft diameter", "m", shaft_diameter),
+            ("flange diameter", "m", flange_diameter),
+            ("flange length", "m", flange_length),
+            ("effective diameter ratio", "", effective_ratio),
+            ("density", "kg/m^3", density),
+        ] {
+            ParamInfo::new(name, unit, Rule::Positive).check(v)?;
+        }
         let d = effective_ratio * shaft_diameter;
         if d > flange_diameter {
-            return Err(format!(
+            return Err(ElementError::inconsistent(format!(
                 "the equivalent diameter {d} exceeds the flange diameter {flange_diameter}"
-            ));
+            )));
         }
         let pi = std::f64::consts::PI;
         let lost_area = pi / 4.0 * (flange_diameter.powi(2) - d * d);

@@ -1,5 +1,5 @@
-//! The gear mesh (seed 002 section 3.6; numerics-notes section 3): pinion, gear and the
-//! carrier (the case both are mounted in).
+//! The gear mesh (the reduction-gear paper (Codda et al.) section 3.6; numerics-notes
+//! section 3): pinion, gear and the carrier (the case both are mounted in).
 //!
 //! The transmission error follows from the unwrapped spin angles of pinion and gear
 //! relative to the carrier, `E_theta = theta_1 + tau theta_2` (paper; minus for internal
@@ -19,14 +19,19 @@
 //! components of this line-of-action force (`M = F r_b1`). The torsional stiffness of the
 //! paper (referred to the pinion) is `K = k r_b1^2`.
 
-use super::torsional_spring::twist_gradient;
-use crate::math::Real;
-use crate::model::Output;
-use crate::model::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
-use nalgebra::{Matrix3, Vector3};
+mod kinematics;
 
-/// External (opposite rotation) or internal (ring gear, same rotation) mesh.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+use crate::math::Real;
+use crate::model::connector::{Connector, ConnectorOut, Kinematics, relative_twist};
+use crate::model::{ElementError, Output, ParamInfo, Rule, check_params};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::FRAC_PI_2;
+
+/// External (opposite rotation) or internal (ring gear, same rotation) mesh (the scenario's
+/// `type="external|internal"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum MeshKind {
     /// Two external gears.
     External,
@@ -106,6 +111,52 @@ pub enum Flanks {
     Positive,
     /// Only the negative flank.
     Negative,
+}
+
+/// The parameters of a gear mesh: the numbers of its force law (named as the scenario's
+/// `<gear_mesh>` attributes). The stiffness and the damping are each exposed along the line
+/// of action and referred to the pinion (`K = k r_b1^2`); setting either re-derives the
+/// line-of-action value the law uses.
+pub const GEAR_MESH_PARAMS: [ParamInfo; 5] = [
+    ParamInfo::new("line_of_action_stiffness", "N/m", Rule::Positive),
+    ParamInfo::new("torsional_stiffness", "N m/rad", Rule::Positive),
+    ParamInfo::new("line_of_action_damping", "N s/m", Rule::NonNegative),
+    ParamInfo::new("damping", "N m s/rad", Rule::NonNegative),
+    ParamInfo::new("backlash", "m", Rule::NonNegative),
+];
+
+/// The rules of a mesh's geometry: pitch radii, pressure angle (transverse or normal) and
+/// helix angle. Not parameters (the markers are placed from them), but limits stated once
+/// for the element and the scenario validation.
+pub const GEAR_MESH_GEOMETRY: [ParamInfo; 4] = [
+    ParamInfo::new("pinion_radius", "m", Rule::Positive),
+    ParamInfo::new("gear_radius", "m", Rule::Positive),
+    ParamInfo::new(
+        "pressure angle",
+        "rad",
+        Rule::Between {
+            min: 0.0,
+            max: FRAC_PI_2,
+        },
+    ),
+    ParamInfo::new(
+        "helix_angle",
+        "rad",
+        Rule::Between {
+            min: 0.0,
+            max: FRAC_PI_2,
+        },
+    ),
+];
+
+/// An internal (ring) gear must be larger than its pinion.
+pub fn check_sizes(kind: MeshKind, pinion_radius: f64, gear_radius: f64) -> Result<(), ElementError> {
+    if kind == MeshKind::Internal && gear_radius <= pinion_radius {
+        return Err(ElementError::inconsistent(
+            "an internal (ring) gear must be larger than its pinion",
+        ));
+    }
+    Ok(())
 }
 
 /// Memory slots.
@@ -272,179 +323,6 @@ impl GearMesh {
         }
     }
 
-    /// Geometry in the carrier frame from the initial centres in memory: unit vector `e`
-    /// (pinion towards gear for external, ring centre towards pinion for internal), the
-    /// tangent `t = x e`, and the levers of the pitch point from both centres.
-    fn geometry(&self, mem: &[f64]) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
-        let c1 = Vector3::new(mem[M_C1], mem[M_C1 + 1], mem[M_C1 + 2]);
-        let c2 = Vector3::new(mem[M_C2], mem[M_C2 + 1], mem[M_C2 + 2]);
-        let mut d = match self.kind {
-            MeshKind::External => c2 - c1,
-            MeshKind::Internal => c1 - c2,
-        };
-        d.x = 0.0;
-        let e = if d.norm() > 0.0 {
-            d.normalize()
-        } else {
-            Vector3::y()
-        };
-        let t = Vector3::x().cross(&e);
-        let p = c1 + e * self.r_p;
-        // levers of the pitch point in the mesh plane (no axial offset)
-        let mut rho1 = p - c1;
-        let mut rho2 = p - c2;
-        rho1.x = 0.0;
-        rho2.x = 0.0;
-        (e, t, rho1, rho2)
-    }
-
-    /// Mesh-cycle modulation of stiffness (factor) and static transmission error (m) at the
-    /// absolute pinion angle `th1`.
-    fn modulation<T: Real>(&self, th1: T) -> (T, T) {
-        let z = self.teeth_pinion as f64;
-        let mut kf = T::one();
-        for h in &self.stiffness_harmonics {
-            kf += (th1.scale(h.order as f64 * z) + T::cst(h.phase))
-                .cos()
-                .scale(h.amplitude);
-        }
-        let mut es = T::zero();
-        for h in &self.te_harmonics {
-            es += (th1.scale(h.order as f64 * z) + T::cst(h.phase))
-                .cos()
-                .scale(h.amplitude);
-        }
-        (kf, es)
-    }
-
-    /// Everything the force law needs, generic: flank deflections and rates, gradients.
-    fn state<T: Real>(&self, k: &Kinematics<'_, T>) -> MeshState<T> {
-        let (mp, mg, mc) = (k.marker(0), k.marker(1), k.marker(2));
-        let mem = k.memory;
-        let x = Vector3::x();
-        let xt = x.map(T::cst);
-        let rct = mc.rotation.transpose();
-        let th1_abs = relative_twist(mc, mp, &x, mem[M_TH1]);
-        let th1 = th1_abs - T::cst(mem[M_TH1_0]);
-        let th2 = relative_twist(mc, mg, &x, mem[M_TH2]) - T::cst(mem[M_TH2_0]);
-        let g1 = twist_gradient(mc, mp, &xt);
-        let g2 = twist_gradient(mc, mg, &xt);
-        let c1 = Vector3::new(mem[M_C1], mem[M_C1 + 1], mem[M_C1 + 2]).map(T::cst);
-        let c2 = Vector3::new(mem[M_C2], mem[M_C2 + 1], mem[M_C2 + 2]).map(T::cst);
-        let u1 = rct * (mp.position - mc.position) - c1;
-        let u2 = rct * (mg.position - mc.position) - c2;
-        // relative rates in the carrier frame
-        let w1 = rct * (mp.angular_velocity - mc.angular_velocity);
-        let w2 = rct * (mg.angular_velocity - mc.angular_velocity);
-        let du1 = rct
-            * (mp.velocity - mc.velocity - mc.angular_velocity.cross(&(mp.position - mc.position)));
-        let du2 = rct
-            * (mg.velocity - mc.velocity - mc.angular_velocity.cross(&(mg.position - mc.position)));
-        // tilts psi = x x b and their Jacobians Gamma = (x.b) I - b x^T
-        let b1 = rct * mp.axis(0);
-        let b2 = rct * mg.axis(0);
-        let psi1 = xt.cross(&b1);
-        let psi2 = xt.cross(&b2);
-        let gam1 = Matrix3::identity() * xt.dot(&b1) - b1 * xt.transpose();
-        let gam2 = Matrix3::identity() * xt.dot(&b2) - b2 * xt.transpose();
-        let (rb1, rb2) = self.base_radii();
-        let sg = self.sigma();
-        let rot = th1.scale(rb1) + th2.scale(sg * rb2);
-        let rot_rate = g1.dot(&w1).scale(rb1) + g2.dot(&w2).scale(sg * rb2);
-        let (e, t, rho1, rho2) = self.geometry(mem);
-        let (ca, sa) = (self.alpha_t.cos(), self.alpha_t.sin());
-        let ax = self.axial_slope();
-        let mut flanks = [Flank::default(), Flank::default()];
-        for (f, s) in flanks.iter_mut().zip([1.0, -1.0]) {
-            let n = t * ca + e * (s * sa) + x * ax;
-            let r1n = rho1.cross(&n).map(T::cst);
-            let r2n = rho2.cross(&n).map(T::cst);
-            let nt = n.map(T::cst);
-            f.delta = rot + nt.dot(&(u1 - u2)) + r1n.dot(&psi1) - r2n.dot(&psi2);
-            f.rate =
-                rot_rate + nt.dot(&(du1 - du2)) + r1n.dot(&(gam1 * w1)) - r2n.dot(&(gam2 * w2));
-            f.n = nt;
-            // d(delta)/d(eps_i): twist and tilt parts
-            f.grad1 = g1 * T::cst(rb1) + gam1.transpose() * r1n;
-            f.grad2 = g2 * T::cst(sg * rb2) - gam2.transpose() * r2n;
-        }
-        let (kf, es) = self.modulation(th1_abs);
-        MeshState {
-            th1,
-            th2,
-            rate1: g1.dot(&w1),
-            rate2: g2.dot(&w2),
-            flanks,
-            kf,
-            es,
-        }
-    }
-
-    /// Contact forces `(F_drive, F_coast)` (magnitudes, >= 0) of the two flanks.
-    fn flank_forces<T: Real>(&self, s: &MeshState<T>) -> (T, T) {
-        let k = s.kf.scale(self.k);
-        let hb = 0.5 * self.backlash;
-        // A flank is engaged from zero penetration on (>=): an unloaded mesh in the
-        // undeformed start (or linearised at rest) keeps its stiffness and damping. While
-        // the teeth are pressed the total force is never tensile (a receding flank lets go);
-        // exactly at the onset the linear law is kept, so that its derivatives exist there.
-        let contact = |pen: T, rate: T, engaged: bool| -> T {
-            if !engaged {
-                return T::zero();
-            }
-            let fe = k * (pen - T::cst(hb));
-            let f = fe + rate.scale(self.c);
-            if f.re() > 0.0 || fe.re() <= 0.0 {
-                f
-            } else {
-                T::zero()
-            }
-        };
-        let (d0, d1) = (&s.flanks[0], &s.flanks[1]);
-        let pen_pos = d0.delta - s.es;
-        let pen_neg = -(d1.delta - s.es);
-        let fp = contact(
-            pen_pos,
-            d0.rate,
-            pen_pos.re() >= hb && self.flanks != Flanks::Negative,
-        );
-        // with both flanks and no backlash, only one of them counts at exactly zero
-        let neg_engaged = if self.flanks == Flanks::Both {
-            pen_neg.re() > hb
-        } else {
-            pen_neg.re() >= hb
-        };
-        let fm = contact(
-            pen_neg,
-            -d1.rate,
-            neg_engaged && self.flanks != Flanks::Positive,
-        );
-        match self.flanks {
-            Flanks::Both => (fp, fm),
-            Flanks::Positive => (fp, T::zero()),
-            Flanks::Negative => (T::zero(), fm),
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, Default)]
-struct Flank<T: Real> {
-    delta: T,
-    rate: T,
-    n: Vector3<T>,
-    grad1: Vector3<T>,
-    grad2: Vector3<T>,
-}
-
-#[derive(Clone, Copy, Debug)]
-struct MeshState<T: Real> {
-    th1: T,
-    th2: T,
-    rate1: T,
-    rate2: T,
-    flanks: [Flank<T>; 2],
-    kf: T,
-    es: T,
 }
 
 impl Connector for GearMesh {
@@ -454,43 +332,54 @@ impl Connector for GearMesh {
     fn kind(&self) -> &'static str {
         "gear_mesh"
     }
+    fn role(&self) -> crate::model::Role {
+        crate::model::Role::Mesh
+    }
+    fn params(&self) -> &[ParamInfo] {
+        &GEAR_MESH_PARAMS
+    }
+    fn param(&self, index: usize) -> f64 {
+        let rb = self.base_radii().0;
+        match index {
+            0 => self.k,
+            1 => self.k * rb * rb,
+            2 => self.c,
+            3 => self.c * rb * rb,
+            4 => self.backlash,
+            _ => f64::NAN,
+        }
+    }
+    fn with_param(&self, index: usize, value: f64) -> Option<Self> {
+        let m = self.clone();
+        Some(match index {
+            0 => m.line_of_action_stiffness(value),
+            1 => m.torsional_stiffness(value),
+            2 => m.line_of_action_damping(value),
+            3 => m.torsional_damping(value),
+            4 => m.backlash(value),
+            _ => return None,
+        })
+    }
     fn markers(&self) -> Vec<String> {
         vec![self.pinion.clone(), self.gear.clone(), self.carrier.clone()]
     }
     fn memory_len(&self) -> usize {
         MEM
     }
-    fn validate(&self) -> Result<(), String> {
-        let pos = |x: f64| x.is_finite() && x > 0.0;
-        if !(pos(self.r_p) && pos(self.r_g)) {
-            return Err(format!(
-                "pitch radii must be positive, got {} and {} m",
-                self.r_p, self.r_g
-            ));
+    fn validate(&self) -> Result<(), ElementError> {
+        let [pinion, gear, pressure, helix] = &GEAR_MESH_GEOMETRY;
+        pinion.check(self.r_p)?;
+        gear.check(self.r_g)?;
+        check_sizes(self.kind, self.r_p, self.r_g)?;
+        pressure.check(self.alpha_t)?;
+        if let Helix::Single { helix_angle, .. } | Helix::Double { helix_angle } = self.helix {
+            helix.check(helix_angle)?;
         }
-        if self.kind == MeshKind::Internal && self.r_g <= self.r_p {
-            return Err("an internal (ring) gear must be larger than its pinion".into());
-        }
-        if !(self.alpha_t.is_finite() && self.alpha_t > 0.0 && self.alpha_t < 1.2) {
-            return Err(format!(
-                "pressure angle {} rad is not between 0 and 69 deg",
-                self.alpha_t
-            ));
-        }
-        if !(self.k.is_finite() && self.k > 0.0) {
-            return Err(format!(
-                "mesh stiffness must be positive, got {} N/m",
-                self.k
-            ));
-        }
-        if !(self.c.is_finite() && self.c >= 0.0) {
-            return Err(format!("mesh damping must be >= 0, got {}", self.c));
-        }
-        if !(self.backlash.is_finite() && self.backlash >= 0.0) {
-            return Err(format!("backlash must be >= 0, got {} m", self.backlash));
-        }
+        check_params(&GEAR_MESH_PARAMS, |i| self.param(i))?;
         if self.is_mesh_periodic() && self.teeth_pinion == 0 {
-            return Err("mesh-cycle harmonics need the pinion's number of teeth".into());
+            return Err(ElementError::inconsistent(
+                "mesh-cycle harmonics need the pinion's number of teeth",
+            ));
         }
         if self
             .stiffness_harmonics
@@ -499,10 +388,9 @@ impl Connector for GearMesh {
             .sum::<f64>()
             >= 1.0
         {
-            return Err(
-                "stiffness variation amplitudes must sum to less than 1 (stiffness stays positive)"
-                    .into(),
-            );
+            return Err(ElementError::inconsistent(
+                "stiffness variation amplitudes must sum to less than 1 (stiffness stays positive)",
+            ));
         }
         Ok(())
     }
@@ -521,16 +409,16 @@ impl Connector for GearMesh {
         mem[M_C1..M_C1 + 3].copy_from_slice(c1.as_slice());
         mem[M_C2..M_C2 + 3].copy_from_slice(c2.as_slice());
     }
-    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), String> {
+    fn check_initial(&self, k: &Kinematics<'_, f64>) -> Result<(), ElementError> {
         let (mp, mg, mc) = (k.marker(0), k.marker(1), k.marker(2));
         let ax = mc.axis(0);
         for (what, m) in [("pinion", mp), ("gear", mg)] {
             let tilt = ax.cross(&m.axis(0)).norm();
             if tilt > 1e-6 {
-                return Err(format!(
+                return Err(ElementError::geometry(format!(
                     "the {what} axis is not parallel to the carrier axis (angle {:.3e} rad); a gear mesh needs parallel axes",
                     tilt.asin()
-                ));
+                )));
             }
         }
         let rct = mc.rotation.transpose();
@@ -543,14 +431,14 @@ impl Connector for GearMesh {
             MeshKind::Internal => self.r_g - self.r_p,
         };
         if ((centre - expected) / expected).abs() > 1e-3 {
-            return Err(format!(
+            return Err(ElementError::geometry(format!(
                 "centre distance {centre:.6} m does not match the pitch radii ({expected:.6} m expected)"
-            ));
+            )));
         }
         if axial.abs() > 1e-6 * expected.max(1.0) {
-            return Err(format!(
+            return Err(ElementError::geometry(format!(
                 "pinion and gear markers are {axial:.3e} m apart along the axis; put both in the mesh plane"
-            ));
+            )));
         }
         Ok(())
     }
