@@ -72,7 +72,9 @@ pub fn parse_values(text: &str, unit: Option<&str>, dim: Dim) -> Result<Vec<f64>
             Some(u) => format!("{} {u}", t.trim()),
             None => t.trim().to_string(),
         };
-        units::parse(&s, Some(1), dim).map(|v| v[0])
+        units::parse(&s, Some(1), dim)
+            .map(|v| v[0])
+            .map_err(|e| e.to_string())
     };
     let parts: Vec<&str> = text.split(':').collect();
     let v = match parts.as_slice() {

@@ -253,7 +253,9 @@ fn geo(what: &'static str, why: String) -> IsoGearError {
 }
 
 impl GearPair {
-    fn validate(&self) -> Result<(), IsoGearError> {
+    /// Check the geometry (the ranges of ISO 6336-1 method B): the one validator of the
+    /// pair's limits, used by the scenario validation and by [`GearPair::mesh_stiffness`].
+    pub fn check(&self) -> Result<(), IsoGearError> {
         let pos = |what, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(())
@@ -323,7 +325,7 @@ impl GearPair {
 
     /// ISO 6336-1 method B single and mesh stiffness, contact ratio and the SI conversions.
     pub fn mesh_stiffness(&self) -> Result<MeshStiffness, IsoGearError> {
-        self.validate()?;
+        self.check()?;
         let mn = self.normal_module;
         let [z1, z2] = [self.teeth[0] as f64, self.teeth[1] as f64];
         let [x1, x2] = self.profile_shift;

@@ -10,7 +10,7 @@ use super::pose::x_to;
 use super::validate::table;
 use super::*;
 use crate::elements::bushing::{
-    BearingParams, Bushing, BushingForm, CouplingJointParams, IsolatorDamping, IsolatorParams,
+    BearingParams, Bushing, BushingForm, CouplingJointParams, IsolatorParams,
 };
 use crate::elements::constraint::fixed::FixedJoint;
 use crate::elements::constraint::revolute::RevoluteJoint;
@@ -393,13 +393,13 @@ impl ModelSpec {
         }
         for s in &self.couplings {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            super::coupling::add_coupling(&mut b, s, &a, &c)?;
+            super::build_couplings::add_coupling(&mut b, s, &a, &c)?;
         }
         for s in &self.ball_bearings {
             let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
             // the spin is free: the chock model locks it like a bearing's
             locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            super::coupling::add_ball_bearing(&mut b, s, &a, &c)?;
+            super::build_couplings::add_ball_bearing(&mut b, s, &a, &c)?;
         }
         for g in &self.gear_meshes {
             super::build_elements::gear_mesh(&mut b, &fr, self, g)?;
@@ -513,12 +513,7 @@ impl MountSpec {
         IsolatorParams {
             axial_stiffness: self.axial_stiffness,
             radial_stiffness: self.radial_stiffness,
-            damping: match self.damping {
-                MountDampingSpec::Coefficients { axial, radial } => {
-                    IsolatorDamping::Coefficients { axial, radial }
-                }
-                MountDampingSpec::Time(t) => IsolatorDamping::Time(t),
-            },
+            damping: self.damping,
         }
     }
 }

@@ -6,7 +6,6 @@ use super::*;
 use crate::elements::beam::QuillShaft;
 use crate::elements::flexible_joint::{CoordinateSupport, FlexibleJoint, InterfaceLink};
 use crate::elements::gear_mesh::{Flanks, GearMesh, Helix, MeshHarmonic, critical_damping};
-use crate::elements::iso6336::GearPair;
 use crate::elements::superelement::Superelement;
 use crate::fe;
 use crate::fe::{Material, ReducedModel, Section, ShearModel};
@@ -78,19 +77,7 @@ pub(super) fn gear_mesh(
         MeshStiffnessSpec::Torsional(k) => m.torsional_stiffness(*k),
         MeshStiffnessSpec::LineOfAction(k) => m.line_of_action_stiffness(*k),
         MeshStiffnessSpec::Iso6336(i) => {
-            let mut pair = GearPair::spur(i.normal_module, i.teeth[0], i.teeth[1], i.face_width);
-            pair.profile_shift = i.profile_shift;
-            pair.elastic_modulus = i.elastic_modulus;
-            pair.normal_pressure_angle = match g.pressure_angle {
-                PressureAngleSpec::Normal(a) => a,
-                PressureAngleSpec::Transverse(a) => a, // spur: the same
-            };
-            pair.helix_angle = match g.helix {
-                HelixSpec::Spur => 0.0,
-                HelixSpec::Single { helix_angle, .. } | HelixSpec::Double { helix_angle } => {
-                    helix_angle
-                }
-            };
+            let pair = g.iso_pair(i);
             let s = pair
                 .mesh_stiffness()
                 .map_err(|e| invalid("gear_mesh", &g.name, format!("ISO 6336 stiffness: {e}")))?;

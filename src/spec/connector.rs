@@ -29,6 +29,13 @@ impl Matrix6Spec {
             Matrix6Spec::Full(m) => std::array::from_fn(|i| m[i][i]),
         }
     }
+    /// Set diagonal entry `i`.
+    pub fn set_diagonal(&mut self, i: usize, v: f64) {
+        match self {
+            Matrix6Spec::Diagonal(d) => d[i] = v,
+            Matrix6Spec::Full(m) => m[i][i] = v,
+        }
+    }
     /// All entries, row-major.
     pub fn entries(&self) -> [[f64; 6]; 6] {
         match self {
@@ -270,22 +277,11 @@ pub struct LoadSpec {
     pub kind: LoadKind,
 }
 
-/// Damping of an isolator.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum MountDampingSpec {
-    /// Coefficients (N s/m).
-    Coefficients {
-        /// Axial.
-        axial: f64,
-        /// Radial.
-        radial: f64,
-    },
-    /// Damping time `tau` (s): `D = tau K`, axially and radially.
-    Time(f64),
-}
+/// Damping of an isolator: the element's own type (coefficients, or a damping time).
+pub type MountDampingSpec = crate::elements::bushing::IsolatorDamping;
 
-/// A cylindrical isolator between ground and a body (seed 002 section 6).
+/// A cylindrical isolator between ground and a body (the reduction-gear paper (Codda et al.)
+/// section 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MountSpec {
@@ -308,7 +304,8 @@ pub struct MountSpec {
     pub chocked: bool,
 }
 
-/// Allowed misalignments of a coupling joint (seed 002 Table 2).
+/// Allowed misalignments of a coupling joint (the reduction-gear paper (Codda et al.) Table
+/// 2).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[allow(missing_docs)]
@@ -328,7 +325,8 @@ pub struct MisalignmentLimits {
 }
 
 /// A coupling joint: an axial spring and two bending springs in series over a length `L`
-/// (seed 002 section 3.3), free in torsion. It becomes a bushing with
+/// (the reduction-gear paper (Codda et al.) section 3.3), free in torsion. It becomes a
+/// bushing with
 /// `K_x = K_ax`, `K_y = K_z = K_bend / (2 L^2)`, `K_rotY = K_rotZ = K_bend / 2`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

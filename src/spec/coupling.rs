@@ -1,7 +1,8 @@
-//! Couplings (seed 000, "Modeling of ... couplings"; seed 001 eq. 4-6) and Hertzian ball
-//! bearings (seed 001 eq. 1-3) as spec items: plain data with SI values, turned into the
-//! element types of [`crate::elements::coupling`] and
-//! [`crate::elements::bearing::ball_element`] by [`ModelSpec::to_builder`].
+//! Couplings (the couplings paper, "Modeling of ... couplings"; the UUV shaft paper eq. 4-6)
+//! and Hertzian ball bearings (the UUV shaft paper eq. 1-3) as spec items: plain data with
+//! SI values, turned into the element types of [`crate::elements::coupling`] and
+//! [`crate::elements::bearing::ball_element`] by [`ModelSpec::to_builder`] (see
+//! `build_couplings`).
 //!
 //! Both attach like the other two-body elements: a frame `origin` in the parent's link
 //! frame whose x axis is the shaft (bearing) axis, attached to both bodies at the initial
@@ -33,17 +34,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use super::validate::{Names, R, invalid, nonneg, pos, table};
 use super::*;
-use crate::elements::bearing::ball_element::BallBearingElement;
-use crate::elements::bearing::hertz_ball::{Arrangement, BallBearing, BallBearingGeometry};
-use crate::elements::coupling::MancusoParams;
-use crate::elements::coupling::diaphragm::{DiaphragmCoupling, DiaphragmPlate};
-use crate::elements::coupling::disc::DiscCoupling;
-use crate::elements::coupling::flexible::FlexibleCoupling;
-use crate::elements::coupling::fluid::{FluidCoupling, SpeedSource};
-use crate::elements::coupling::gear::GearCoupling;
-use crate::model::ModelBuilder;
+use crate::elements::bearing::hertz_ball::{
+    Arrangement, BallBearing, BallBearingGeometry, BearingError,
+};
+use crate::elements::coupling::diaphragm::DiaphragmPlate;
+use crate::elements::coupling::fluid::SpeedSource;
 
 /// A linear spring-damper pair (N/m and N s/m, or N m/rad and N m s/rad).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -64,7 +60,7 @@ impl SpringDamperSpec {
     }
 }
 
-/// Axial lock-up and sliding of a gear coupling (seed 000: the teeth slide axially "so long
+/// Axial lock-up and sliding of a gear coupling (the couplings paper: the teeth slide axially "so long
 /// as the axial force is larger than the frictional force").
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -85,7 +81,7 @@ pub struct GearAxialSpec {
     pub friction_force: f64,
 }
 
-/// Mancuso's moments of a misaligned gear coupling (seed 000, Fig. 24).
+/// Mancuso's moments of a misaligned gear coupling (the couplings paper, Fig. 24).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MancusoSpec {
@@ -101,25 +97,18 @@ pub struct MancusoSpec {
     pub sharpness: f64,
 }
 
-/// The speed that selects a fluid coupling's coefficients.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum FluidSpeedSpec {
-    /// The impeller's spin (the abscissa of seed 000 Figs. 33-34).
-    Input,
-    /// The slip speed of the runner relative to the impeller.
-    Slip,
-}
+/// The speed that selects a fluid coupling's coefficients: the element's own type.
+pub type FluidSpeedSpec = SpeedSource;
 
 /// Which coupling, with its parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum CouplingKindSpec {
-    /// Rigid flange: a fixed joint in the multibody model (seed 000, Fig. 21; the
+    /// Rigid flange: a fixed joint in the multibody model (the couplings paper, Fig. 21; the
     /// reduced-diameter equivalent is for beam and transfer-matrix models).
     Flange,
     /// Gear (dental) coupling: moment release with a lumped bending spring, tooth torsion
-    /// outside a backlash, optional axial friction and Mancuso moments (seed 000, Figs.
+    /// outside a backlash, optional axial friction and Mancuso moments (the couplings paper, Figs.
     /// 24-26).
     Gear {
         /// Radial spring-damper (the teeth carry shear).
@@ -141,7 +130,7 @@ pub enum CouplingKindSpec {
         #[serde(default)]
         mancuso: Option<MancusoSpec>,
     },
-    /// Disc coupling: tabulated axial force-deflection (seed 000, Fig. 31).
+    /// Disc coupling: tabulated axial force-deflection (the couplings paper, Fig. 31).
     Disc {
         /// Axial deflections (m), increasing.
         deflection: Vec<f64>,
@@ -157,7 +146,7 @@ pub enum CouplingKindSpec {
         /// Torsional spring-damper.
         torsion: SpringDamperSpec,
     },
-    /// Diaphragm coupling: circular-plate bending and axial stiffness (seed 000, Figs.
+    /// Diaphragm coupling: circular-plate bending and axial stiffness (the couplings paper, Figs.
     /// 28-29), optionally an axial stiffness table against speed (Fig. 30).
     Diaphragm {
         /// The plate.
@@ -194,7 +183,7 @@ pub enum CouplingKindSpec {
         #[serde(default)]
         slip: f64,
     },
-    /// Flexible (elastomeric) coupling: a 6-DOF linear spring-damper (seed 001, eq. 4-6).
+    /// Flexible (elastomeric) coupling: a 6-DOF linear spring-damper (the UUV shaft paper, eq. 4-6).
     Elastomeric {
         /// Axial.
         axial: SpringDamperSpec,
@@ -268,7 +257,7 @@ pub struct CouplingSpec {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum BallBearingSource {
-    /// Seed 001 Table 1 entry `#n`, 1 to 4 ([`BallBearing::uuv_table1`]).
+    /// The UUV shaft paper's Table 1 entry `#n`, 1 to 4 ([`BallBearing::uuv_table1`]).
     Table1(usize),
     /// Explicit geometry and materials.
     Geometry(BallBearingGeometry),
@@ -276,10 +265,10 @@ pub enum BallBearingSource {
 
 impl BallBearingSource {
     /// The bearing model.
-    pub fn bearing(&self) -> Result<BallBearing, String> {
+    pub fn bearing(&self) -> Result<BallBearing, BearingError> {
         match self {
-            BallBearingSource::Table1(n) => BallBearing::uuv_table1(*n).map_err(|e| e.to_string()),
-            BallBearingSource::Geometry(g) => BallBearing::new(*g).map_err(|e| e.to_string()),
+            BallBearingSource::Table1(n) => BallBearing::uuv_table1(*n),
+            BallBearingSource::Geometry(g) => BallBearing::new(*g),
         }
     }
 }
@@ -299,309 +288,12 @@ pub struct BallBearingSpec {
     pub origin: Pose,
     /// Geometry.
     pub source: BallBearingSource,
-    /// Viscous damping of the translations (N s/m, seed 001 eq. 1).
+    /// Viscous damping of the translations (N s/m, the UUV shaft paper eq. 1).
     #[serde(default)]
     pub damping: f64,
     /// Azimuth of ball 0 from +y towards +z (rad).
     #[serde(default)]
     pub cage_angle: f64,
-}
-
-/// An arrangement-independent check of a ball bearing's geometry: the bearing model
-/// itself validates every range (Harris & Kotzalas ch. 2 conditions).
-fn check_ball_bearing(b: &BallBearingSpec) -> R {
-    let k = "ball_bearing";
-    b.source.bearing().map_err(|e| invalid(k, &b.name, e))?;
-    nonneg(k, &b.name, "damping", b.damping)?;
-    if !b.cage_angle.is_finite() {
-        return Err(invalid(k, &b.name, "cage_angle must be finite".into()));
-    }
-    Ok(())
-}
-
-fn sd(kind: &'static str, item: &str, what: &str, s: &SpringDamperSpec) -> R {
-    nonneg(kind, item, &format!("{what}_stiffness"), s.stiffness)?;
-    nonneg(kind, item, &format!("{what}_damping"), s.damping)
-}
-
-fn check_coupling(c: &CouplingSpec) -> R {
-    let k = "coupling";
-    let n = c.name.as_str();
-    match &c.kind {
-        CouplingKindSpec::Flange => {}
-        CouplingKindSpec::Gear {
-            radial,
-            bending,
-            torsion,
-            backlash,
-            smoothing,
-            axial,
-            mancuso,
-        } => {
-            sd(k, n, "radial", radial)?;
-            sd(k, n, "bending", bending)?;
-            sd(k, n, "torsional", torsion)?;
-            nonneg(k, n, "backlash", *backlash)?;
-            nonneg(k, n, "smoothing", *smoothing)?;
-            if *backlash > 0.0 && *smoothing <= 0.0 {
-                return Err(invalid(
-                    k,
-                    n,
-                    "a backlash needs a smoothing sharpness > 0 (the dead zone is smoothed)".into(),
-                ));
-            }
-            if let Some(a) = axial {
-                pos(k, n, "axial lock-up stiffness", a.stiffness)?;
-                nonneg(k, n, "axial damping", a.damping)?;
-                nonneg(k, n, "axial friction coefficient", a.friction)?;
-                pos(k, n, "axial pitch_radius", a.pitch_radius)?;
-                nonneg(k, n, "axial friction_force", a.friction_force)?;
-                if !(a.pressure_angle.is_finite()
-                    && a.pressure_angle >= 0.0
-                    && a.pressure_angle < 0.5 * std::f64::consts::PI)
-                {
-                    return Err(invalid(
-                        k,
-                        n,
-                        format!(
-                            "pressure_angle must be in [0, 90) deg, got {} rad",
-                            a.pressure_angle
-                        ),
-                    ));
-                }
-            }
-            if let Some(m) = mancuso {
-                MancusoParams {
-                    mu: m.friction,
-                    pitch_radius: m.pitch_radius,
-                    contact_angle: m.contact_angle,
-                    crown_radius: m.crown_radius,
-                }
-                .validate()
-                .map_err(|e| invalid(k, n, format!("<mancuso>: {e}")))?;
-                pos(k, n, "mancuso sharpness", m.sharpness)?;
-            }
-        }
-        CouplingKindSpec::Disc {
-            deflection,
-            force,
-            axial_damping,
-            radial,
-            bending,
-            torsion,
-        } => {
-            table(k, n, "axial force-deflection table", deflection, force)?;
-            nonneg(k, n, "axial_damping", *axial_damping)?;
-            sd(k, n, "radial", radial)?;
-            sd(k, n, "bending", bending)?;
-            sd(k, n, "torsional", torsion)?;
-        }
-        CouplingKindSpec::Diaphragm {
-            plate,
-            speed,
-            axial_stiffness,
-            axial_damping,
-            radial,
-            bending_damping,
-            torsion,
-        } => {
-            plate
-                .bending_stiffness()
-                .map_err(|e| invalid(k, n, format!("diaphragm plate: {e}")))?;
-            if !speed.is_empty() || !axial_stiffness.is_empty() {
-                table(k, n, "axial stiffness-speed table", speed, axial_stiffness)?;
-                if let Some(v) = axial_stiffness.iter().find(|v| **v < 0.0) {
-                    return Err(invalid(
-                        k,
-                        n,
-                        format!("axial stiffness-speed table: stiffness {v} N/m is negative"),
-                    ));
-                }
-            }
-            nonneg(k, n, "axial_damping", *axial_damping)?;
-            sd(k, n, "radial", radial)?;
-            nonneg(k, n, "bending_damping", *bending_damping)?;
-            sd(k, n, "torsional", torsion)?;
-        }
-        CouplingKindSpec::Fluid {
-            speed,
-            stiffness,
-            damping,
-            slip,
-            ..
-        } => {
-            table(k, n, "stiffness-speed table", speed, stiffness)?;
-            table(k, n, "damping-speed table", speed, damping)?;
-            for (what, v) in [("stiffness", stiffness), ("damping", damping)] {
-                if let Some(x) = v.iter().find(|x| **x < 0.0) {
-                    return Err(invalid(
-                        k,
-                        n,
-                        format!("fluid coupling {what} {x} is negative"),
-                    ));
-                }
-            }
-            if !slip.is_finite() {
-                return Err(invalid(k, n, "slip must be finite".into()));
-            }
-        }
-        CouplingKindSpec::Elastomeric {
-            axial,
-            radial,
-            bending,
-            torsion,
-        } => {
-            sd(k, n, "axial", axial)?;
-            sd(k, n, "radial", radial)?;
-            sd(k, n, "bending", bending)?;
-            sd(k, n, "torsional", torsion)?;
-        }
-    }
-    Ok(())
-}
-
-impl ModelSpec {
-    /// Validate the couplings and ball bearings (references and values).
-    pub(super) fn check_couplings(&self, n: &Names<'_>) -> R {
-        for c in &self.couplings {
-            n.pair("coupling", &c.name, &c.parent, &c.child)?;
-            check_coupling(c)?;
-        }
-        for b in &self.ball_bearings {
-            n.pair("ball_bearing", &b.name, &b.parent, &b.child)?;
-            check_ball_bearing(b)?;
-        }
-        Ok(())
-    }
-}
-
-/// Add the element of coupling `c` between markers `a` (parent) and `b` (child).
-pub(super) fn add_coupling(mb: &mut ModelBuilder, c: &CouplingSpec, a: &str, b: &str) -> R {
-    let k = "coupling";
-    let n = c.name.as_str();
-    match &c.kind {
-        CouplingKindSpec::Flange => {
-            mb.add_connector(crate::elements::constraint::fixed::FixedJoint::new(n, a, b));
-        }
-        CouplingKindSpec::Gear {
-            radial,
-            bending,
-            torsion,
-            backlash,
-            smoothing,
-            axial,
-            mancuso,
-        } => {
-            let mut g = GearCoupling::new(n, a, b)
-                .radial(radial.stiffness, radial.damping)
-                .bending(bending.stiffness, bending.damping)
-                .torsion(torsion.stiffness, torsion.damping, *backlash, *smoothing);
-            if let Some(x) = axial {
-                g = g
-                    .axial_friction(
-                        x.stiffness,
-                        x.friction,
-                        x.pitch_radius,
-                        x.pressure_angle,
-                        x.friction_force,
-                    )
-                    .axial_damping(x.damping);
-            }
-            if let Some(m) = mancuso {
-                g = g.mancuso(
-                    MancusoParams {
-                        mu: m.friction,
-                        pitch_radius: m.pitch_radius,
-                        contact_angle: m.contact_angle,
-                        crown_radius: m.crown_radius,
-                    },
-                    m.sharpness,
-                );
-            }
-            mb.add_connector(g);
-        }
-        CouplingKindSpec::Disc {
-            deflection,
-            force,
-            axial_damping,
-            radial,
-            bending,
-            torsion,
-        } => {
-            let t = table(k, n, "axial force-deflection table", deflection, force)?;
-            mb.add_connector(
-                DiscCoupling::new(n, a, b, t)
-                    .axial_damping(*axial_damping)
-                    .radial(radial.stiffness, radial.damping)
-                    .bending(bending.stiffness, bending.damping)
-                    .torsion(torsion.stiffness, torsion.damping),
-            );
-        }
-        CouplingKindSpec::Diaphragm {
-            plate,
-            speed,
-            axial_stiffness,
-            axial_damping,
-            radial,
-            bending_damping,
-            torsion,
-        } => {
-            let mut d = DiaphragmCoupling::from_plate(n, a, b, plate)
-                .map_err(|e| invalid(k, n, format!("diaphragm plate: {e}")))?
-                .radial(radial.stiffness, radial.damping)
-                .bending_damping(*bending_damping)
-                .torsion(torsion.stiffness, torsion.damping);
-            if !speed.is_empty() {
-                let t = table(k, n, "axial stiffness-speed table", speed, axial_stiffness)?;
-                d = d.axial_speed_table(t, *axial_damping);
-            }
-            mb.add_connector(d);
-        }
-        CouplingKindSpec::Fluid {
-            speed,
-            stiffness,
-            damping,
-            source,
-            slip,
-        } => {
-            let kt = table(k, n, "stiffness-speed table", speed, stiffness)?;
-            let ct = table(k, n, "damping-speed table", speed, damping)?;
-            let src = match source {
-                FluidSpeedSpec::Input => SpeedSource::Input,
-                FluidSpeedSpec::Slip => SpeedSource::Slip,
-            };
-            mb.add_connector(FluidCoupling::new(n, a, b, kt, ct, src, *slip));
-        }
-        CouplingKindSpec::Elastomeric {
-            axial,
-            radial,
-            bending,
-            torsion,
-        } => {
-            mb.add_connector(
-                FlexibleCoupling::new(n, a, b)
-                    .axial(axial.stiffness, axial.damping)
-                    .radial(radial.stiffness, radial.damping)
-                    .bending(bending.stiffness, bending.damping)
-                    .torsion(torsion.stiffness, torsion.damping),
-            );
-        }
-    }
-    Ok(())
-}
-
-/// Add the element of ball bearing `s` between the housing marker `a` and shaft marker `b`.
-pub(super) fn add_ball_bearing(mb: &mut ModelBuilder, s: &BallBearingSpec, a: &str, b: &str) -> R {
-    let bearing = s
-        .source
-        .bearing()
-        .map_err(|e| invalid("ball_bearing", &s.name, e))?;
-    mb.add_connector(
-        BallBearingElement::new(&s.name, a, b, bearing)
-            .damping(s.damping)
-            .cage_angle(s.cage_angle),
-    );
-    Ok(())
 }
 
 /// A deep-groove geometry of steel balls and rings (the defaults of the scenario reader).

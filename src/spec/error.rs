@@ -2,6 +2,7 @@
 //! scenario loader can point at the file and line that defined it.
 
 use crate::error::{CompileError, SolveError};
+use crate::model::ElementError;
 
 /// A spec that cannot be turned into a model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -16,6 +17,35 @@ pub enum SpecError {
         item: String,
         /// What is wrong.
         reason: String,
+    },
+    /// An item's attribute breaks the attribute's rule (the element's own where the element
+    /// has it).
+    #[error("{kind} '{item}': {error}")]
+    Element {
+        /// Kind of item, e.g. "bearing".
+        kind: &'static str,
+        /// Its name.
+        item: String,
+        /// What is wrong.
+        error: ElementError,
+    },
+    /// No item of that name ([`ModelSpec::set_attribute`](super::ModelSpec::set_attribute)).
+    #[error("no item named '{name}'")]
+    UnknownItem {
+        /// The name asked for.
+        name: String,
+    },
+    /// The item has no such numeric attribute.
+    #[error("{kind} '{item}' has no numeric attribute '{attribute}' (it has: {known})")]
+    UnknownAttribute {
+        /// Kind of item.
+        kind: &'static str,
+        /// Its name.
+        item: String,
+        /// The attribute asked for.
+        attribute: String,
+        /// The attributes it has, comma-separated (or "none").
+        known: String,
     },
     /// An item refers to a body or marker that does not exist.
     #[error("{kind} '{item}': {what} '{name}' does not exist")]
@@ -76,9 +106,11 @@ impl SpecError {
     /// The name of the item the error is about, if any.
     pub fn item(&self) -> Option<&str> {
         match self {
-            SpecError::Invalid { item, .. } | SpecError::UnknownReference { item, .. } => {
-                Some(item)
-            }
+            SpecError::Invalid { item, .. }
+            | SpecError::Element { item, .. }
+            | SpecError::UnknownAttribute { item, .. }
+            | SpecError::UnknownReference { item, .. } => Some(item),
+            SpecError::UnknownItem { name } => Some(name),
             SpecError::DuplicateName { name, .. } => Some(name),
             SpecError::MassProperties { body, .. }
             | SpecError::Chock { body, .. }

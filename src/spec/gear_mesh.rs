@@ -1,17 +1,11 @@
-//! Gear meshes (seed 002 section 3.6); built into [`crate::elements::gear_mesh::GearMesh`].
+//! Gear meshes (the reduction-gear paper (Codda et al.) section 3.6); built into
+//! [`crate::elements::gear_mesh::GearMesh`].
 
 use super::Pose;
+use crate::elements::iso6336::GearPair;
 use serde::{Deserialize, Serialize};
 
-/// External or internal gear mesh.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum MeshKind {
-    /// External (opposite senses of rotation).
-    External,
-    /// Internal (ring gear; same sense).
-    Internal,
-}
+pub use crate::elements::gear_mesh::MeshKind;
 
 /// Pressure angle, in the transverse or the normal plane.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -124,7 +118,8 @@ pub enum FlanksSpec {
     DrivingPinion,
 }
 
-/// A gear mesh (seed 002 section 3.6). Spin axes are the link frames' x axes.
+/// A gear mesh (the reduction-gear paper (Codda et al.) section 3.6). Spin axes are the
+/// link frames' x axes.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GearMeshSpec {
@@ -169,4 +164,24 @@ pub struct GearMeshSpec {
     /// Static transmission-error harmonics.
     #[serde(default)]
     pub te_harmonics: Vec<HarmonicSpec>,
+}
+
+impl GearMeshSpec {
+    /// The ISO 6336-1 gear pair of geometry `i` with this mesh's pressure and helix angles
+    /// (spur: the transverse pressure angle is the normal one).
+    pub fn iso_pair(&self, i: &Iso6336Spec) -> GearPair {
+        let mut pair = GearPair::spur(i.normal_module, i.teeth[0], i.teeth[1], i.face_width);
+        pair.profile_shift = i.profile_shift;
+        pair.elastic_modulus = i.elastic_modulus;
+        pair.normal_pressure_angle = match self.pressure_angle {
+            PressureAngleSpec::Normal(a) | PressureAngleSpec::Transverse(a) => a,
+        };
+        pair.helix_angle = match self.helix {
+            HelixSpec::Spur => 0.0,
+            HelixSpec::Single { helix_angle, .. } | HelixSpec::Double { helix_angle } => {
+                helix_angle
+            }
+        };
+        pair
+    }
 }

@@ -28,20 +28,25 @@
 
 mod analysis;
 pub mod assets;
+pub mod attributes;
 mod body;
 pub mod build;
+mod build_couplings;
 mod build_elements;
 pub mod chock;
 pub use build_elements::flexible_body_masses;
 mod connector;
 mod coupling;
+mod dim;
 pub mod error;
 mod flexible;
 mod gear_mesh;
+mod items;
 pub mod mass_properties;
 pub mod pose;
 mod validate;
-mod validate_pending;
+mod validate_elements;
+mod validate_flexible;
 mod warnings;
 
 pub use analysis::*;
@@ -49,9 +54,11 @@ pub use assets::{AssetError, AssetSource, Assets};
 pub use body::*;
 pub use connector::*;
 pub use coupling::*;
+pub use dim::Dim;
 pub use error::{SpecError, SpecWarning};
 pub use flexible::*;
 pub use gear_mesh::*;
+pub use items::ElementKind;
 pub use pose::Pose;
 
 use serde::{Deserialize, Serialize};

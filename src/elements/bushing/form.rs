@@ -16,7 +16,7 @@ pub enum BushingForm {
     /// `[K_a, K_r, K_r, 0, K_t, K_t]`, damping `[C_a, C_r, C_r, 0, C_t, C_t]`, free in spin.
     Bearing(BearingParams),
     /// A cylindrical isolator with its axis along the frame's x axis (`<mount>`, the
-    /// reduction-gear paper, section 6): stiffness `[K_a, K_r, K_r, 0, 0, 0]`.
+    /// reduction-gear paper (Codda et al.), section 6): stiffness `[K_a, K_r, K_r, 0, 0, 0]`.
     Isolator(IsolatorParams),
     /// A coupling joint (`<coupling_joint>`, the reduction-gear paper, section 3.3): two
     /// bending springs `K_bend` a distance `L` apart in series with the axial spring,
@@ -41,8 +41,9 @@ pub struct BearingParams {
     pub tilt_damping: f64,
 }
 
-/// How an isolator's damping is given.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// How an isolator's damping is given (the scenario's `<mount>` damping attributes).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum IsolatorDamping {
     /// Axial and radial coefficients (N s/m).
     Coefficients {

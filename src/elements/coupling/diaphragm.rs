@@ -35,7 +35,7 @@ use super::{
 use crate::math::Real;
 use crate::math::table::Table;
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
-use crate::model::{ElementError, Output, ParamInfo, Rule};
+use crate::model::{ElementError, Output, ParamInfo, Rule, check_params};
 use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -55,25 +55,34 @@ pub struct DiaphragmPlate {
     pub poisson: f64,
 }
 
+/// The numbers of a plate, named as the scenario's `<coupling type="diaphragm">`
+/// attributes (the hub radius must also be below the rim radius). Not runtime parameters:
+/// the coupling's stiffnesses are derived from them when it is built.
+pub const PLATE_PARAMS: [ParamInfo; 5] = [
+    ParamInfo::new("outer_radius", "m", Rule::Positive),
+    ParamInfo::new("hub_radius", "m", Rule::Positive),
+    ParamInfo::new("thickness", "m", Rule::Positive),
+    ParamInfo::new("youngs_modulus", "Pa", Rule::Positive),
+    ParamInfo::new(
+        "poisson",
+        "",
+        Rule::Between {
+            min: -1.0,
+            max: 0.5,
+        },
+    ),
+];
+
 impl DiaphragmPlate {
     fn check(&self) -> Result<f64, ElementError> {
-        let (a, b, t) = (self.outer_radius, self.hub_radius, self.thickness);
-        if !(a.is_finite() && b.is_finite() && b > 0.0 && b < a) {
+        let (a, b) = (self.outer_radius, self.hub_radius);
+        let v = [a, b, self.thickness, self.youngs_modulus, self.poisson];
+        check_params(&PLATE_PARAMS, |i| v[i])?;
+        if b >= a {
             return Err(ElementError::inconsistent(format!(
                 "need 0 < hub radius < rim radius, got {b} and {a}"
             )));
         }
-        ParamInfo::new("thickness", "m", Rule::Positive).check(t)?;
-        ParamInfo::new("youngs_modulus", "Pa", Rule::Positive).check(self.youngs_modulus)?;
-        ParamInfo::new(
-            "poisson",
-            "",
-            Rule::Between {
-                min: -1.0,
-                max: 0.5,
-            },
-        )
-        .check(self.poisson)?;
         Ok(self.flexural_rigidity())
     }
 

@@ -172,7 +172,7 @@ impl<'a, 'i> El<'a, 'i> {
             None => Ok(None),
             Some(t) => parse(t, n, dim)
                 .map(Some)
-                .map_err(|m| self.attr_err(name, m)),
+                .map_err(|m| self.attr_err(name, m.to_string())),
         }
     }
 

@@ -1,15 +1,13 @@
-//! Checks of the element types the engine does not have yet (gear meshes, flexible
-//! bodies): the engine cannot check them, so the spec does, including the geometry it can
-//! see (parallel gear axes from the bodies' orientations, stations on the beam line).
+//! Checks of flexible bodies: the beam line's segments (contiguous, one material, a bounded
+//! element count) or the imported matrices, every station on the line, the numbers of the
+//! segments, point masses and interfaces against their rules ([`super::attributes`]) and
+//! the bounds on what the reduction keeps.
 
-use super::validate::{Names, R, bore, invalid, nonneg, pos};
+use super::attributes::{
+    CUTOFF_ATTRIBUTES, MODAL_DAMPING_ATTRIBUTES, SEGMENT_ATTRIBUTES, check_all, check_item,
+};
+use super::validate::{Names, R, bore, invalid};
 use super::*;
-use nalgebra::Vector3;
-
-/// The global direction of a body's link-frame x axis (its spin axis for gear meshes).
-fn spin_axis(b: &BodySpec) -> Vector3<f64> {
-    b.pose.rotation() * Vector3::x()
-}
 
 /// Most beam elements a flexible line may be meshed into (the reference shaft line has
 /// 436; 10 000 compile in about 2 s and 0.4 GB).
@@ -22,118 +20,6 @@ pub const MAX_CUTOFF_HZ: f64 = 1e6;
 pub const MAX_DENSITY: f64 = 1e5;
 
 impl ModelSpec {
-    pub(super) fn check_gear_mesh(&self, n: &Names<'_>, g: &GearMeshSpec) -> R {
-        let k = "gear_mesh";
-        n.body(k, &g.name, &g.pinion, false)?;
-        n.body(k, &g.name, &g.gear, false)?;
-        n.body(k, &g.name, &g.carrier, true)?;
-        if g.pinion == g.gear {
-            return Err(invalid(
-                k,
-                &g.name,
-                "pinion and gear are the same body".into(),
-            ));
-        }
-        pos(k, &g.name, "pinion_radius", g.pinion_radius)?;
-        pos(k, &g.name, "gear_radius", g.gear_radius)?;
-        if g.kind == MeshKind::Internal && g.gear_radius <= g.pinion_radius {
-            return Err(invalid(
-                k,
-                &g.name,
-                "an internal gear must be larger than its pinion".into(),
-            ));
-        }
-        let angle = |w: &str, a: f64| {
-            if a.is_finite() && a > 0.0 && a < std::f64::consts::FRAC_PI_2 {
-                Ok(())
-            } else {
-                Err(invalid(
-                    k,
-                    &g.name,
-                    format!("{w} must be in (0, 90) deg, got {a} rad"),
-                ))
-            }
-        };
-        match g.pressure_angle {
-            PressureAngleSpec::Transverse(a) | PressureAngleSpec::Normal(a) => {
-                angle("pressure angle", a)?
-            }
-        }
-        match g.helix {
-            HelixSpec::Spur => {}
-            HelixSpec::Single { helix_angle, .. } | HelixSpec::Double { helix_angle } => {
-                angle("helix_angle", helix_angle)?
-            }
-        }
-        match &g.stiffness {
-            MeshStiffnessSpec::Torsional(v) | MeshStiffnessSpec::LineOfAction(v) => {
-                pos(k, &g.name, "stiffness", *v)?
-            }
-            MeshStiffnessSpec::Iso6336(i) => {
-                pos(k, &g.name, "normal_module", i.normal_module)?;
-                pos(k, &g.name, "face_width", i.face_width)?;
-                for e in i.elastic_modulus {
-                    pos(k, &g.name, "elastic_modulus", e)?;
-                }
-                if i.teeth.iter().any(|&z| z < 5) {
-                    return Err(invalid(
-                        k,
-                        &g.name,
-                        format!("teeth {:?}: need at least 5", i.teeth),
-                    ));
-                }
-            }
-        }
-        match g.damping {
-            MeshDampingSpec::Torsional(d) | MeshDampingSpec::LineOfAction(d) => {
-                nonneg(k, &g.name, "damping", d)?
-            }
-            MeshDampingSpec::Ratio(z) => nonneg(k, &g.name, "damping_ratio", z)?,
-        }
-        nonneg(k, &g.name, "backlash", g.backlash)?;
-        for h in g.stiffness_harmonics.iter().chain(&g.te_harmonics) {
-            if h.order == 0 || !h.amplitude.is_finite() || !h.phase.is_finite() {
-                return Err(invalid(
-                    k,
-                    &g.name,
-                    "harmonics need order >= 1 and finite amplitude and phase".into(),
-                ));
-            }
-        }
-        let has_harmonics = !(g.stiffness_harmonics.is_empty() && g.te_harmonics.is_empty());
-        let iso_teeth = matches!(g.stiffness, MeshStiffnessSpec::Iso6336(_));
-        if has_harmonics && g.pinion_teeth.unwrap_or(0) == 0 && !iso_teeth {
-            return Err(invalid(
-                k,
-                &g.name,
-                "mesh-cycle harmonics need pinion_teeth (the mesh frequency is teeth x pinion speed)".into(),
-            ));
-        }
-        let (p, q) = (
-            n.bodies.get(g.pinion.as_str()),
-            n.bodies.get(g.gear.as_str()),
-        );
-        if let (Some(p), Some(q)) = (p, q) {
-            let (a, b) = (spin_axis(p), spin_axis(q));
-            // Parallel or antiparallel within 1e-6 rad: the mesh law assumes parallel axes.
-            if a.cross(&b).norm() > 1e-6 {
-                return Err(invalid(
-                    k,
-                    &g.name,
-                    format!(
-                        "the spin axes (link x axes) of pinion '{}' {:?} and gear '{}' {:?} are not parallel (angle {:.4} deg)",
-                        g.pinion,
-                        [a.x, a.y, a.z],
-                        g.gear,
-                        [b.x, b.y, b.z],
-                        a.cross(&b).norm().clamp(-1.0, 1.0).asin().to_degrees()
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
     pub(super) fn check_flexible(&self, n: &Names<'_>, f: &FlexibleBodySpec) -> R {
         let k = "flexible_body";
         // stations every interface, support and mass must lie on
@@ -165,15 +51,11 @@ impl ModelSpec {
                             )),
                         ));
                     }
-                    for (what, v) in [
-                        ("outer_diameter", s.outer_diameter),
-                        ("youngs_modulus", s.youngs_modulus),
-                        ("shear_modulus", s.shear_modulus),
-                        ("density", s.density),
-                        ("max_element_length", s.max_element_length),
-                    ] {
-                        pos(k, &f.name, &w(what), v)?;
-                    }
+                    let table: Vec<_> = SEGMENT_ATTRIBUTES.iter().collect();
+                    check_all(k, &f.name, &table, s).map_err(|e| match e {
+                        SpecError::Element { error, .. } => invalid(k, &f.name, w(&error.to_string())),
+                        e => e,
+                    })?;
                     bore(k, &f.name, s.inner_diameter, s.outer_diameter)?;
                     if s.density > MAX_DENSITY {
                         return Err(invalid(
@@ -210,14 +92,7 @@ impl ModelSpec {
                 let (lo, hi) = (first.x_start, last.x_end);
                 for p in point_masses {
                     station("point_mass", &p.name, p.station, lo, hi, None)?;
-                    pos("point_mass", &p.name, "mass", p.mass)?;
-                    nonneg("point_mass", &p.name, "polar_inertia", p.polar_inertia)?;
-                    nonneg(
-                        "point_mass",
-                        &p.name,
-                        "diametral_inertia",
-                        p.diametral_inertia,
-                    )?;
+                    check_item(p)?;
                 }
                 (lo, hi, None)
             }
@@ -253,11 +128,7 @@ impl ModelSpec {
         for i in &f.interfaces {
             station("interface", &i.name, i.station, lo, hi, nodes.as_deref())?;
             n.body("interface", &i.name, &i.body, true)?;
-            if let InterfaceConnection::Bushing { stiffness, damping } = &i.connection {
-                for v in stiffness.iter().chain(damping) {
-                    nonneg("interface", &i.name, "bushing stiffness and damping", *v)?;
-                }
-            }
+            check_item(i)?;
         }
         for s in &f.supports {
             station("support", &s.name, s.station, lo, hi, nodes.as_deref())?;
@@ -275,7 +146,7 @@ impl ModelSpec {
             }
             ModeSelection::Count(_) => {}
             ModeSelection::Cutoff(c) => {
-                pos(k, &f.name, "cutoff_frequency", c)?;
+                check_all(k, &f.name, &CUTOFF_ATTRIBUTES.iter().collect::<Vec<_>>(), f)?;
                 if c > MAX_CUTOFF_HZ {
                     return Err(invalid(
                         k,
@@ -287,14 +158,12 @@ impl ModelSpec {
                 }
             }
         }
-        if !(f.modal_damping.is_finite() && (0.0..1.0).contains(&f.modal_damping)) {
-            return Err(invalid(
-                k,
-                &f.name,
-                format!("modal_damping must be in [0, 1), got {}", f.modal_damping),
-            ));
-        }
-        Ok(())
+        check_all(
+            k,
+            &f.name,
+            &MODAL_DAMPING_ATTRIBUTES.iter().collect::<Vec<_>>(),
+            f,
+        )
     }
 }
 
