@@ -277,6 +277,24 @@ pub struct LoadSpec {
     pub kind: LoadKind,
 }
 
+impl LoadSpec {
+    /// The scenario's load types (`<load type="...">`), in the order of the schema.
+    pub const TYPES: [&'static str; 5] = ["constant", "propeller", "quadratic", "linear", "table"];
+
+    /// The load's type.
+    pub fn type_name(&self) -> &'static str {
+        match &self.kind {
+            LoadKind::Constant { .. } => "constant",
+            LoadKind::SpeedTorque { law, .. } => match law {
+                TorqueLawSpec::Propeller { .. } => "propeller",
+                TorqueLawSpec::Quadratic { .. } => "quadratic",
+                TorqueLawSpec::Linear { .. } => "linear",
+                TorqueLawSpec::Table { .. } => "table",
+            },
+        }
+    }
+}
+
 /// Damping of an isolator: the element's own type (coefficients, or a damping time).
 pub type MountDampingSpec = crate::elements::bushing::IsolatorDamping;
 

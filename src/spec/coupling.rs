@@ -197,16 +197,26 @@ pub enum CouplingKindSpec {
 }
 
 impl CouplingKindSpec {
+    /// The scenario's coupling types (`type="..."`), in the order of the schema.
+    pub const TYPES: [&'static str; 6] = [
+        "flange",
+        "gear",
+        "disc",
+        "diaphragm",
+        "fluid",
+        "elastomeric",
+    ];
+
     /// The scenario name of the type (`type="..."`).
     pub fn type_name(&self) -> &'static str {
-        match self {
-            CouplingKindSpec::Flange => "flange",
-            CouplingKindSpec::Gear { .. } => "gear",
-            CouplingKindSpec::Disc { .. } => "disc",
-            CouplingKindSpec::Diaphragm { .. } => "diaphragm",
-            CouplingKindSpec::Fluid { .. } => "fluid",
-            CouplingKindSpec::Elastomeric { .. } => "elastomeric",
-        }
+        Self::TYPES[match self {
+            CouplingKindSpec::Flange => 0,
+            CouplingKindSpec::Gear { .. } => 1,
+            CouplingKindSpec::Disc { .. } => 2,
+            CouplingKindSpec::Diaphragm { .. } => 3,
+            CouplingKindSpec::Fluid { .. } => 4,
+            CouplingKindSpec::Elastomeric { .. } => 5,
+        }]
     }
 
     /// The linear torsional spring-damper of the coupling at rest, `(k, c)` (N m/rad,

@@ -1,41 +1,42 @@
-//! `<flexible_body>`: a shaft line as a beam-line description or imported Matrix Market
-//! matrices, its interfaces, bearing supports and mode selection (issue 4).
+//! Reading and writing `<flexible_body>`: a shaft line as a beam-line description or
+//! imported Matrix Market matrices, its interfaces, bearing supports and mode selection
+//! (issue 4). Its numbers go through the attribute tables of the body and its sub-elements
+//! ([`crate::spec::attributes`]).
 
 use super::ScenarioError;
+use super::attributes::{names, read_all, read_table as read_all_of, write_table};
 use super::extensions::six;
 use super::read::{Reader, origin};
 use super::units::Dim;
+use super::write::{X, six as write_six};
 use super::xml::El;
+use crate::spec::attributes::*;
 use crate::spec::*;
 
 type R<T> = Result<T, ScenarioError>;
 
 fn segment(e: &El<'_, '_>) -> R<SegmentSpec> {
-    e.attrs(&[
-        "x_start",
-        "x_end",
-        "outer_diameter",
-        "inner_diameter",
-        "youngs_modulus",
-        "shear_modulus",
-        "density",
-        "max_element_length",
-    ])?;
+    e.attrs(&names(&SEGMENT_ATTRIBUTES))?;
     e.children(&[])?;
-    Ok(SegmentSpec {
-        x_start: e.num("x_start", Dim::Length)?,
-        x_end: e.num("x_end", Dim::Length)?,
-        outer_diameter: e.num("outer_diameter", Dim::Length)?,
-        inner_diameter: e.num_or("inner_diameter", Dim::Length, 0.0)?,
-        youngs_modulus: e.num("youngs_modulus", Dim::Modulus)?,
-        shear_modulus: e.num("shear_modulus", Dim::Modulus)?,
-        density: e.num("density", Dim::Density)?,
-        max_element_length: e.num("max_element_length", Dim::Length)?,
-    })
+    let mut s = SegmentSpec {
+        x_start: 0.0,
+        x_end: 0.0,
+        outer_diameter: 0.0,
+        inner_diameter: 0.0,
+        youngs_modulus: 0.0,
+        shear_modulus: 0.0,
+        density: 0.0,
+        max_element_length: 0.0,
+    };
+    read_all(e, &SEGMENT_ATTRIBUTES, &mut s)?;
+    Ok(s)
 }
 
 fn interface(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<InterfaceSpec> {
-    e.attrs(&["name", "station", "link", "connection"])?;
+    let mut allowed = vec!["name"];
+    allowed.extend(names(&INTERFACE_ATTRIBUTES));
+    allowed.extend(["link", "connection"]);
+    e.attrs(&allowed)?;
     let kids = e.children(&["stiffness", "damping"])?;
     let name = e.req("name")?.to_string();
     r.register(&name, e)?;
@@ -59,12 +60,14 @@ fn interface(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<InterfaceSpec> {
             }
         }
     };
-    Ok(InterfaceSpec {
+    let mut i = InterfaceSpec {
         name,
-        station: e.num("station", Dim::Length)?,
+        station: 0.0,
         body: e.req("link")?.into(),
         connection,
-    })
+    };
+    read_all(e, &INTERFACE_ATTRIBUTES, &mut i)?;
+    Ok(i)
 }
 
 fn of_tag<'b, 'a, 'i>(
@@ -76,7 +79,9 @@ fn of_tag<'b, 'a, 'i>(
 
 /// Read a `<flexible_body>`.
 pub(super) fn flexible_body(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
-    e.attrs(&["name", "modes", "cutoff_frequency", "modal_damping"])?;
+    let mut allowed = vec!["name", "modes"];
+    allowed.extend(names(CUTOFF_ATTRIBUTES.iter().chain(&MODAL_DAMPING_ATTRIBUTES)));
+    e.attrs(&allowed)?;
     let kids = e.children(&[
         "origin",
         "segment",
@@ -100,14 +105,19 @@ pub(super) fn flexible_body(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
             imp.children(&[])?;
             let nodes = of("fe_node")
                 .map(|n| {
-                    n.attrs(&["station", "first_dof"])?;
+                    let mut allowed = names(&FE_NODE_ATTRIBUTES);
+                    allowed.push("first_dof");
+                    n.attrs(&allowed)?;
                     n.children(&[])?;
-                    Ok(FeNodeSpec {
-                        station: n.num("station", Dim::Length)?,
-                        first_dof: n
-                            .count("first_dof")?
-                            .ok_or_else(|| n.err("missing required attribute 'first_dof'"))?,
-                    })
+                    let mut node = FeNodeSpec {
+                        station: 0.0,
+                        first_dof: 0,
+                    };
+                    read_all(n, &FE_NODE_ATTRIBUTES, &mut node)?;
+                    node.first_dof = n
+                        .count("first_dof")?
+                        .ok_or_else(|| n.err("missing required attribute 'first_dof'"))?;
+                    Ok(node)
                 })
                 .collect::<R<Vec<_>>>()?;
             FlexModelSpec::Imported {
@@ -125,23 +135,20 @@ pub(super) fn flexible_body(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
             let segments = of("segment").map(segment).collect::<R<Vec<_>>>()?;
             let mut point_masses = Vec::new();
             for p in of("point_mass") {
-                p.attrs(&[
-                    "name",
-                    "station",
-                    "mass",
-                    "polar_inertia",
-                    "diametral_inertia",
-                ])?;
+                let mut allowed = vec!["name"];
+                allowed.extend(names(&POINT_MASS_ATTRIBUTES));
+                p.attrs(&allowed)?;
                 p.children(&[])?;
-                let pname = p.req("name")?.to_string();
-                r.register(&pname, p)?;
-                point_masses.push(PointMassSpec {
-                    name: pname,
-                    station: p.num("station", Dim::Length)?,
-                    mass: p.num("mass", Dim::Mass)?,
-                    polar_inertia: p.num_or("polar_inertia", Dim::Inertia, 0.0)?,
-                    diametral_inertia: p.num_or("diametral_inertia", Dim::Inertia, 0.0)?,
-                });
+                let mut m = PointMassSpec {
+                    name: p.req("name")?.to_string(),
+                    station: 0.0,
+                    mass: 0.0,
+                    polar_inertia: 0.0,
+                    diametral_inertia: 0.0,
+                };
+                r.register(&m.name, p)?;
+                read_all(p, &POINT_MASS_ATTRIBUTES, &mut m)?;
+                point_masses.push(m);
             }
             FlexModelSpec::BeamLine {
                 segments,
@@ -155,36 +162,107 @@ pub(super) fn flexible_body(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
     }
     let mut supports = Vec::new();
     for s in of("support") {
-        s.attrs(&["name", "station", "type"])?;
+        let mut allowed = vec!["name"];
+        allowed.extend(names(&SUPPORT_ATTRIBUTES));
+        allowed.push("type");
+        s.attrs(&allowed)?;
         s.children(&[])?;
         let sname = s.req("name")?.to_string();
         r.register(&sname, s)?;
-        supports.push(SupportSpec {
+        let mut support = SupportSpec {
             name: sname,
-            station: s.num("station", Dim::Length)?,
+            station: 0.0,
             kind: match s.choice("type", &["lateral", "lateral_axial"], Some("lateral"))? {
                 "lateral" => SupportKind::Lateral,
                 _ => SupportKind::LateralAxial,
             },
-        });
+        };
+        read_all(s, &SUPPORT_ATTRIBUTES, &mut support)?;
+        supports.push(support);
     }
-    let modes = match (
-        e.count("modes")?,
-        e.num_opt("cutoff_frequency", Dim::Frequency)?,
-    ) {
+    let cutoff = CUTOFF_ATTRIBUTES[0].name;
+    let modes = match (e.count("modes")?, e.opt(cutoff)) {
         (Some(n), None) => ModeSelection::Count(n),
-        (None, Some(f)) => ModeSelection::Cutoff(f),
+        (None, Some(_)) => ModeSelection::Cutoff(0.0),
         (None, None) => return Err(e.err("missing 'modes' (a count) or 'cutoff_frequency'")),
         _ => return Err(e.err("give 'modes' or 'cutoff_frequency', not both")),
     };
-    r.spec.flexible_bodies.push(FlexibleBodySpec {
+    let mut f = FlexibleBodySpec {
         name,
         origin: origin(e, &kids, true)?,
         model,
         interfaces,
         supports,
         modes,
-        modal_damping: e.num_or("modal_damping", Dim::Ratio, 0.0)?,
-    });
+        modal_damping: 0.0,
+    };
+    read_all_of(e, &f.attributes(), &mut f)?;
+    r.spec.flexible_bodies.push(f);
     Ok(())
+}
+
+/// `<flexible_body>` in plain SI numbers.
+pub(super) fn write_flexible_body(f: &FlexibleBodySpec) -> X {
+    let mut x = X::new("flexible_body").a("name", f.name.clone());
+    if let ModeSelection::Count(n) = f.modes {
+        x = x.a("modes", n.to_string());
+    }
+    x = write_table(x, f.attributes(), f).origin(&f.origin);
+    match &f.model {
+        FlexModelSpec::BeamLine {
+            segments,
+            point_masses,
+        } => {
+            for s in segments {
+                x = x.k(write_table(X::new("segment"), &SEGMENT_ATTRIBUTES, s));
+            }
+            for p in point_masses {
+                let m = X::new("point_mass").a("name", p.name.clone());
+                x = x.k(write_table(m, &POINT_MASS_ATTRIBUTES, p));
+            }
+        }
+        FlexModelSpec::Imported {
+            mass_file,
+            stiffness_file,
+            nodes,
+        } => {
+            x = x.k(X::new("import")
+                .a("mass", mass_file.clone())
+                .a("stiffness", stiffness_file.clone()));
+            for n in nodes {
+                x = x.k(write_table(X::new("fe_node"), &FE_NODE_ATTRIBUTES, n)
+                    .a("first_dof", n.first_dof.to_string()));
+            }
+        }
+    }
+    for i in &f.interfaces {
+        let e = write_table(
+            X::new("interface").a("name", i.name.clone()),
+            &INTERFACE_ATTRIBUTES,
+            i,
+        )
+        .a("link", i.body.clone());
+        x = x.k(match &i.connection {
+            InterfaceConnection::Fixed => e.a("connection", "fixed"),
+            InterfaceConnection::Bushing { stiffness, damping } => e
+                .a("connection", "bushing")
+                .k(write_six("stiffness", stiffness))
+                .k(write_six("damping", damping)),
+        });
+    }
+    for s in &f.supports {
+        x = x.k(write_table(
+            X::new("support").a("name", s.name.clone()),
+            &SUPPORT_ATTRIBUTES,
+            s,
+        )
+        .a(
+                "type",
+                match s.kind {
+                    SupportKind::Lateral => "lateral",
+                    SupportKind::LateralAxial => "lateral_axial",
+                },
+            ));
+    }
+    x
 }

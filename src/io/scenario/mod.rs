@@ -19,7 +19,9 @@
 //! # Ok::<(), driveline::io::scenario::ScenarioError>(())
 //! ```
 
+mod attributes;
 mod builtin;
+mod connectors;
 mod couplings;
 mod extensions;
 mod flexible;
@@ -28,7 +30,6 @@ mod read;
 mod standard;
 pub mod units;
 mod write;
-mod write_pending;
 mod xml;
 
 pub use builtin::BUILTIN;

@@ -4,33 +4,25 @@
 use super::units::Dim;
 use super::xml::{Cx, El};
 use super::{Loc, Scenario, ScenarioError, ScenarioWarning, SourceMap};
-use crate::spec::{Assets, GROUND, ModelSpec, Pose};
+use crate::spec::{Assets, ElementKind, GROUND, ModelSpec, Pose};
 use std::collections::HashMap;
 
-/// Top-level elements: URDF's, then the extensions.
-pub(super) const TOP_LEVEL: &[&str] = &[
-    "link",
-    "joint",
-    "material",
-    "loop_joint",
-    "gravity",
-    "marker",
-    "initial_velocity",
-    "bushing",
-    "bearing",
-    "torsional_spring",
-    "prescribed_speed",
-    "load",
-    "mount",
-    "coupling_joint",
-    "coupling",
-    "ball_bearing",
-    "gear_mesh",
-    "quill_shaft",
-    "flexible_body",
-    "analysis",
-    "output",
-];
+/// Top-level elements: URDF's, the other extensions, then the element kinds
+/// ([`ElementKind::ALL`]) and the analysis and outputs.
+pub(super) fn top_level() -> Vec<&'static str> {
+    let mut v = vec![
+        "link",
+        "joint",
+        "material",
+        "loop_joint",
+        "gravity",
+        "marker",
+        "initial_velocity",
+    ];
+    v.extend(ElementKind::ALL.map(ElementKind::tag));
+    v.extend(["analysis", "output"]);
+    v
+}
 
 /// State while reading one document.
 pub(super) struct Reader<'a, 'i> {
@@ -131,7 +123,7 @@ pub(super) fn read(xml: &str, file: &str, assets: Assets) -> Result<Scenario, Sc
     }
     robot.attrs(&["name"])?;
     let name = robot.req("name")?;
-    let kids = robot.children(TOP_LEVEL)?;
+    let kids = robot.children(&top_level())?;
     let mut r = Reader {
         cx: &cx,
         spec: ModelSpec::new(name),

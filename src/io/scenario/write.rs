@@ -6,7 +6,9 @@
 //! `floating` joint from ground with its global pose, and joints that cannot place their
 //! child are written as `<loop_joint>` extension elements.
 
+use super::attributes::write_table;
 use super::units::{fmt, fmt_all};
+use crate::spec::attributes::{ANALYSIS_ATTRIBUTES, ANALYSIS_OPTIONAL};
 use crate::spec::*;
 use std::collections::HashSet;
 
@@ -76,6 +78,7 @@ impl X {
     }
 }
 
+/// `<tag x y z rx ry rz/>`.
 pub(super) fn six(tag: &'static str, v: &[f64; 6]) -> X {
     let names = ["x", "y", "z", "rx", "ry", "rz"];
     names
@@ -244,7 +247,8 @@ fn joints(spec: &ModelSpec) -> Vec<X> {
     out
 }
 
-fn two(tag: &'static str, name: &str, parent: &str, child: &str) -> X {
+/// An element with `name`, `parent` and `child`.
+pub(super) fn two(tag: &'static str, name: &str, parent: &str, child: &str) -> X {
     X::new(tag)
         .a("name", name)
         .a("parent", parent)
@@ -271,190 +275,52 @@ fn elements(spec: &ModelSpec) -> Vec<X> {
             );
         }
     }
-    for s in &spec.bushings {
-        let mut x = two("bushing", &s.name, &s.parent, &s.child).origin(&s.origin);
-        for (diag, full, m) in [
-            ("stiffness", "stiffness_matrix", &s.stiffness),
-            ("damping", "damping_matrix", &s.damping),
-        ] {
-            x = match m {
-                Matrix6Spec::Diagonal(d) if *d == [0.0; 6] => x,
-                Matrix6Spec::Diagonal(d) => x.k(six(diag, d)),
-                Matrix6Spec::Full(f) => {
-                    x.k(X::new(full).v("values", &f.iter().flatten().copied().collect::<Vec<_>>()))
-                }
-            };
-        }
-        if s.preload != [0.0; 6] {
-            x = x.k(six("preload", &s.preload));
-        }
-        if let Some(a) = s.free_spin {
-            x = x.k(X::new("free_spin").a("axis", ["x", "y", "z"][a.index()]));
-        }
-        for c in &s.curves {
-            let dof = ["x", "y", "z", "rx", "ry", "rz"]
-                .get(c.dof)
-                .copied()
-                .unwrap_or("x");
-            x = x.k(X::new("curve")
-                .a("dof", dof)
-                .v("deflection", &c.deflection)
-                .v("force", &c.force));
-        }
-        out.push(x);
-    }
-    for s in &spec.bearings {
-        out.push(
-            two("bearing", &s.name, &s.parent, &s.child)
-                .n("radial_stiffness", s.radial_stiffness)
-                .n("axial_stiffness", s.axial_stiffness)
-                .n("radial_damping", s.radial_damping)
-                .n("axial_damping", s.axial_damping)
-                .n("tilt_stiffness", s.tilt_stiffness)
-                .n("tilt_damping", s.tilt_damping)
-                .origin(&s.origin),
-        );
-    }
-    for s in &spec.torsional_springs {
-        out.push(
-            two("torsional_spring", &s.name, &s.parent, &s.child)
-                .n("stiffness", s.stiffness)
-                .n("damping", s.damping)
-                .origin(&s.origin),
-        );
-    }
-    for s in &spec.prescribed_speeds {
-        let x = two("prescribed_speed", &s.name, &s.parent, &s.child).origin(&s.origin);
-        out.push(match &s.profile {
-            SpeedProfileSpec::Constant(w) => x.n("speed", *w),
-            SpeedProfileSpec::Table { time, speed } => {
-                x.k(X::new("table").v("time", time).v("speed", speed))
-            }
-        });
-    }
-    for l in &spec.loads {
-        let x = X::new("load").a("name", l.name.clone());
-        let x = match &l.kind {
-            LoadKind::Constant {
-                force,
-                torque,
-                frame,
-            } => x
-                .a("type", "constant")
-                .a("link", l.body.clone())
-                .v("force", force)
-                .v("torque", torque)
-                .a(
-                    "frame",
-                    match frame {
-                        LoadFrameSpec::Global => "global",
-                        LoadFrameSpec::Local => "local",
-                    },
-                ),
-            LoadKind::SpeedTorque { reference, law } => {
-                let x = |t: &str| {
-                    X::new("load")
-                        .a("name", l.name.clone())
-                        .a("type", t)
-                        .a("link", l.body.clone())
-                        .a("reference", reference.clone())
-                };
-                match law {
-                    TorqueLawSpec::Propeller { p_max, w_max } => {
-                        x("propeller").n("p_max", *p_max).n("w_max", *w_max)
-                    }
-                    TorqueLawSpec::Quadratic { t0, w0 } => x("quadratic").n("t0", *t0).n("w0", *w0),
-                    TorqueLawSpec::Linear { c } => x("linear").n("c", *c),
-                    TorqueLawSpec::Table { speed, torque } => {
-                        x("table").k(X::new("table").v("speed", speed).v("torque", torque))
-                    }
-                }
-            }
-        };
-        out.push(x.origin(&l.origin));
-    }
-    for m in &spec.mounts {
-        let x = X::new("mount")
-            .a("name", m.name.clone())
-            .a("link", m.body.clone())
-            .v("axis", &m.axis)
-            .n("axial_stiffness", m.axial_stiffness)
-            .n("radial_stiffness", m.radial_stiffness);
-        let x = match m.damping {
-            MountDampingSpec::Time(t) => x.n("damping_time", t),
-            MountDampingSpec::Coefficients { axial, radial } => {
-                x.n("axial_damping", axial).n("radial_damping", radial)
-            }
-        };
-        let x = x.a("chocked", if m.chocked { "true" } else { "false" });
-        out.push(if m.position == [0.0; 3] {
-            x
-        } else {
-            x.k(X::new("origin").v("xyz", &m.position))
-        });
-    }
-    for c in &spec.coupling_joints {
-        let mut x = two("coupling_joint", &c.name, &c.parent, &c.child)
-            .n("axial_stiffness", c.axial_stiffness)
-            .n("bending_stiffness", c.bending_stiffness)
-            .n("length", c.length)
-            .n("translational_damping", c.translational_damping)
-            .n("rotational_damping", c.rotational_damping)
-            .origin(&c.origin);
-        if let Some(l) = &c.limits {
-            x = x.k(X::new("limits")
-                .n("dx_min", l.dx_min)
-                .n("dx_max", l.dx_max)
-                .n("dy", l.dy)
-                .n("dz", l.dz)
-                .n("theta_y", l.theta_y)
-                .n("theta_z", l.theta_z));
-        }
-        out.push(x);
-    }
-    for c in &spec.couplings {
-        out.push(super::couplings::write_coupling(c));
-    }
-    for b in &spec.ball_bearings {
-        out.push(super::couplings::write_ball_bearing(b));
-    }
-    for g in &spec.gear_meshes {
-        out.push(super::write_pending::gear_mesh(g));
-    }
-    for q in &spec.quill_shafts {
-        out.push(
-            two("quill_shaft", &q.name, &q.parent, &q.child)
-                .n("length", q.length)
-                .n("outer_diameter", q.outer_diameter)
-                .n("inner_diameter", q.inner_diameter)
-                .n("youngs_modulus", q.youngs_modulus)
-                .n("shear_modulus", q.shear_modulus)
-                .n("density", q.density)
-                .a("split_mass", if q.split_mass { "true" } else { "false" })
-                .n("damping_time", q.damping_time)
-                .origin(&q.origin),
-        );
-    }
-    for f in &spec.flexible_bodies {
-        out.push(super::write_pending::flexible(f));
+    for kind in ElementKind::ALL {
+        element_kind(spec, kind, &mut out);
     }
     out
 }
 
+/// The elements of kind `kind`, in spec order.
+fn element_kind(spec: &ModelSpec, kind: ElementKind, out: &mut Vec<X>) {
+    use super::{connectors as c, couplings, flexible, gear_mesh};
+    match kind {
+        ElementKind::Bushing => out.extend(spec.bushings.iter().map(c::write_bushing)),
+        ElementKind::Bearing => out.extend(spec.bearings.iter().map(c::write_bearing)),
+        ElementKind::TorsionalSpring => out.extend(
+            spec.torsional_springs
+                .iter()
+                .map(c::write_torsional_spring),
+        ),
+        ElementKind::PrescribedSpeed => out.extend(
+            spec.prescribed_speeds
+                .iter()
+                .map(c::write_prescribed_speed),
+        ),
+        ElementKind::Load => out.extend(spec.loads.iter().map(c::write_load)),
+        ElementKind::Mount => out.extend(spec.mounts.iter().map(c::write_mount)),
+        ElementKind::CouplingJoint => {
+            out.extend(spec.coupling_joints.iter().map(c::write_coupling_joint))
+        }
+        ElementKind::Coupling => out.extend(spec.couplings.iter().map(couplings::write_coupling)),
+        ElementKind::BallBearing => out.extend(
+            spec.ball_bearings
+                .iter()
+                .map(couplings::write_ball_bearing),
+        ),
+        ElementKind::GearMesh => out.extend(spec.gear_meshes.iter().map(gear_mesh::write_gear_mesh)),
+        ElementKind::QuillShaft => out.extend(spec.quill_shafts.iter().map(c::write_quill_shaft)),
+        ElementKind::FlexibleBody => {
+            out.extend(spec.flexible_bodies.iter().map(flexible::write_flexible_body))
+        }
+    }
+}
+
 fn analysis(a: &AnalysisSpec) -> X {
-    let mut x = X::new("analysis")
-        .n("step", a.step)
-        .n("rho_inf", a.rho_inf)
-        .n("end_time", a.end_time)
-        .n("output_interval", a.output_interval);
-    for (n, v) in [
-        ("settle_window", a.settle_window),
-        ("settle_tolerance", a.settle_tolerance),
-        ("average_window", a.average_window),
-        ("steady_tolerance", a.steady_tolerance),
-    ] {
-        if let Some(v) = v {
-            x = x.n(n, v);
+    let mut x = write_table(X::new("analysis"), &ANALYSIS_ATTRIBUTES, a);
+    for o in &ANALYSIS_OPTIONAL {
+        if let Some(v) = (o.get)(a) {
+            x = x.n(o.info.name, v);
         }
     }
     if a.start_from_rest {

@@ -146,13 +146,19 @@ pub const ELASTOMERIC_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 8] = [
 impl CouplingKindSpec {
     /// The table of the type's attributes.
     pub fn attributes(&self) -> &'static [Attribute<CouplingSpec>] {
-        match self {
-            CouplingKindSpec::Flange => &[],
-            CouplingKindSpec::Gear { .. } => &GEAR_COUPLING_ATTRIBUTES,
-            CouplingKindSpec::Disc { .. } => &DISC_COUPLING_ATTRIBUTES,
-            CouplingKindSpec::Diaphragm { .. } => &DIAPHRAGM_COUPLING_ATTRIBUTES,
-            CouplingKindSpec::Fluid { .. } => &FLUID_COUPLING_ATTRIBUTES,
-            CouplingKindSpec::Elastomeric { .. } => &ELASTOMERIC_COUPLING_ATTRIBUTES,
+        Self::attributes_of(self.type_name())
+    }
+
+    /// The table of the attributes of type `type_name` (one of [`CouplingKindSpec::TYPES`];
+    /// none for an unknown type).
+    pub fn attributes_of(type_name: &str) -> &'static [Attribute<CouplingSpec>] {
+        match type_name {
+            "gear" => &GEAR_COUPLING_ATTRIBUTES,
+            "disc" => &DISC_COUPLING_ATTRIBUTES,
+            "diaphragm" => &DIAPHRAGM_COUPLING_ATTRIBUTES,
+            "fluid" => &FLUID_COUPLING_ATTRIBUTES,
+            "elastomeric" => &ELASTOMERIC_COUPLING_ATTRIBUTES,
+            _ => &[],
         }
     }
 }

@@ -9,10 +9,13 @@ use crate::spec::*;
 /// A number held by a one-field variant `$V` of the enum field `$e` of a gear mesh.
 macro_rules! one_of {
     ($info:expr, $dim:expr, $e:ident, $V:path) => {
+        one_of!($info, $dim, None, $e, $V)
+    };
+    ($info:expr, $dim:expr, $default:expr, $e:ident, $V:path) => {
         Attribute::with_access(
             $info,
             $dim,
-            None,
+            $default,
             Write::Always,
             (
                 |g: &GearMeshSpec| match g.$e {
@@ -87,10 +90,11 @@ pub const LINE_OF_ACTION_STIFFNESS: Attribute<GearMeshSpec> = one_of!(
     stiffness,
     MeshStiffnessSpec::LineOfAction
 );
-/// `damping` (torsional, referred to the pinion).
+/// `damping` (torsional, referred to the pinion; 0 when no damping is given).
 pub const TORSIONAL_MESH_DAMPING: Attribute<GearMeshSpec> = one_of!(
     param(&GEAR_MESH_PARAMS, "damping"),
     Dim::RotationalDamping,
+    Some(0.0),
     damping,
     MeshDampingSpec::Torsional
 );
