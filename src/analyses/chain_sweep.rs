@@ -21,7 +21,7 @@ use crate::analyses::tmm::{
     C64, FreeVibration, FreeVibrationOptions, Item, Point, ResponseOptions, TmmError,
     forced_response, free_vibration,
 };
-use crate::spec::{CouplingKindSpec, ModelSpec};
+use crate::spec::{CouplingKindSpec, ModelSpec, SpecError};
 use serde::{Deserialize, Serialize};
 
 /// `SweepDoc::kind` of a whole sweep.
@@ -73,6 +73,9 @@ pub enum ChainSweepError {
         /// the element
         element: String,
     },
+    /// The value breaks the attribute's rule.
+    #[error(transparent)]
+    Attribute(SpecError),
     /// The spec has no torsional chain.
     #[error(transparent)]
     Chain(#[from] SpecChainError),
@@ -244,8 +247,8 @@ pub struct SweepDoc {
 
 /// Set `param` (`ELEMENT.ATTRIBUTE`) to `value` on `spec`: a coupling's
 /// `torsional_stiffness` or `torsional_damping`, a torsional spring's `stiffness` or
-/// `damping`.
-// the one place that knows parameter names; to be replaced by a typed parameter path
+/// `damping` (the attributes of the torsional chain's in-line springs), through
+/// [`ModelSpec::set_attribute`] (which checks the attribute's rule).
 pub fn set_param(spec: &mut ModelSpec, param: &str, value: f64) -> Result<(), ChainSweepError> {
     let (el, attr) = param
         .split_once('.')
@@ -258,43 +261,34 @@ pub fn set_param(spec: &mut ModelSpec, param: &str, value: f64) -> Result<(), Ch
         attribute: attr.to_string(),
         accepted,
     };
-    if let Some(c) = spec.couplings.iter_mut().find(|c| c.name == el) {
-        let t = match &mut c.kind {
-            CouplingKindSpec::Gear { torsion, .. }
-            | CouplingKindSpec::Disc { torsion, .. }
-            | CouplingKindSpec::Diaphragm { torsion, .. }
-            | CouplingKindSpec::Elastomeric { torsion, .. } => torsion,
-            k => {
-                return Err(ChainSweepError::NoTorsionalSpring {
-                    element: el.to_string(),
-                    kind: k.type_name(),
-                });
-            }
-        };
-        match attr {
-            "torsional_stiffness" => t.stiffness = value,
-            "torsional_damping" => t.damping = value,
-            _ => {
-                return Err(unknown(
-                    "coupling",
-                    "torsional_stiffness, torsional_damping",
-                ));
-            }
+    if let Some(c) = spec.couplings.iter().find(|c| c.name == el) {
+        if matches!(
+            c.kind,
+            CouplingKindSpec::Flange | CouplingKindSpec::Fluid { .. }
+        ) {
+            return Err(ChainSweepError::NoTorsionalSpring {
+                element: el.to_string(),
+                kind: c.kind.type_name(),
+            });
         }
-        return Ok(());
-    }
-    if let Some(s) = spec.torsional_springs.iter_mut().find(|s| s.name == el) {
-        match attr {
-            "stiffness" => s.stiffness = value,
-            "damping" => s.damping = value,
-            _ => return Err(unknown("torsional_spring", "stiffness, damping")),
+        if !matches!(attr, "torsional_stiffness" | "torsional_damping") {
+            return Err(unknown(
+                "coupling",
+                "torsional_stiffness, torsional_damping",
+            ));
         }
-        return Ok(());
+    } else if spec.torsional_springs.iter().any(|s| s.name == el) {
+        if !matches!(attr, "stiffness" | "damping") {
+            return Err(unknown("torsional_spring", "stiffness, damping"));
+        }
+    } else {
+        return Err(ChainSweepError::UnknownElement {
+            param: param.to_string(),
+            element: el.to_string(),
+        });
     }
-    Err(ChainSweepError::UnknownElement {
-        param: param.to_string(),
-        element: el.to_string(),
-    })
+    spec.set_attribute(el, attr, value)
+        .map_err(ChainSweepError::Attribute)
 }
 
 /// The chain of `spec` with `param` = `value`, and the index of the swept element's spring.
