@@ -4,9 +4,9 @@
 //! checked; a spec attribute set with `ModelSpec::set_attribute` reads back through the
 //! scenario writer and reader.
 
+use driveline::elements::beam::QuillShaft;
 use driveline::elements::bearing::ball_element::BallBearingElement;
 use driveline::elements::bearing::hertz_ball::BallBearing;
-use driveline::elements::beam::QuillShaft;
 use driveline::elements::coupling::MancusoParams;
 use driveline::elements::coupling::flexible::FlexibleCoupling;
 use driveline::elements::coupling::gear::GearCoupling;
@@ -55,8 +55,8 @@ fn perturbed(m: &Model) -> State {
     for (i, r) in s.rigid.iter_mut().enumerate() {
         let k = i as f64 + 1.0;
         r.position += nalgebra::Vector3::new(1e-4 * k, -2e-4 * k, 3e-4);
-        r.orientation = nalgebra::UnitQuaternion::from_euler_angles(0.03 * k, 2e-3, -1e-3 * k)
-            * r.orientation;
+        r.orientation =
+            nalgebra::UnitQuaternion::from_euler_angles(0.03 * k, 2e-3, -1e-3 * k) * r.orientation;
     }
     for (i, v) in s.v.iter_mut().enumerate() {
         *v += 0.01 * (i as f64 + 1.0);
@@ -104,26 +104,42 @@ fn two_disks(b: &mut ModelBuilder) {
 fn torsional_spring_static_twist_matches_the_rebuilt_spring() {
     let build = |k: f64| {
         let mut b = ModelBuilder::new();
-        b.add_body(RigidBody::new("disk").mass(2.0).inertia_diag([0.1, 0.05, 0.05]));
+        b.add_body(
+            RigidBody::new("disk")
+                .mass(2.0)
+                .inertia_diag([0.1, 0.05, 0.05]),
+        );
         b.add_marker(Marker::new("g", "ground"));
         b.add_connector(RevoluteJoint::new("bearing", "g", "disk"));
         b.add_connector(TorsionalSpring::new("k", "g", "disk", k, 3.0));
-        b.add_connector(ConstantLoad::torque("t", "disk", [250.0, 0.0, 0.0], LoadFrame::Global));
+        b.add_connector(ConstantLoad::torque(
+            "t",
+            "disk",
+            [250.0, 0.0, 0.0],
+            LoadFrame::Global,
+        ));
         b.compile().unwrap()
     };
     let m0 = build(1e4);
-    assert_eq!(m0.elements()[m0.element_id("k").unwrap().0].role(), Role::Shaft);
+    assert_eq!(
+        m0.elements()[m0.element_id("k").unwrap().0].role(),
+        Role::Shaft
+    );
     let mut p = m0.params();
     p.set(m0.param("k", "stiffness").unwrap(), 4e4).unwrap();
     let mut s0 = State::initial(&m0);
     StaticOptions::default().solve(&m0, &p, &mut s0).unwrap();
     let m1 = build(4e4);
     let mut s1 = State::initial(&m1);
-    StaticOptions::default().solve(&m1, &m1.params(), &mut s1).unwrap();
-    let twist = |m: &Model, p: &Params, s: &State| {
-        m.element_output(p, "k", "twist_rad", s).unwrap()
-    };
-    assert_eq!(twist(&m0, &p, &s0).to_bits(), twist(&m1, &m1.params(), &s1).to_bits());
+    StaticOptions::default()
+        .solve(&m1, &m1.params(), &mut s1)
+        .unwrap();
+    let twist =
+        |m: &Model, p: &Params, s: &State| m.element_output(p, "k", "twist_rad", s).unwrap();
+    assert_eq!(
+        twist(&m0, &p, &s0).to_bits(),
+        twist(&m1, &m1.params(), &s1).to_bits()
+    );
     assert!((twist(&m1, &m1.params(), &s1) - 250.0 / 4e4).abs() < 1e-12);
     let build_c = |c: f64| {
         let mut b = ModelBuilder::new();
@@ -233,10 +249,19 @@ fn couplings_and_shafts_with_a_new_parameter_match_the_rebuilt_element() {
         );
         b.compile().unwrap()
     };
-    same_as_rebuilt(|k| elastomeric(k, 5.0), "c", "torsional_stiffness", 1.7e4, 3e4);
+    same_as_rebuilt(
+        |k| elastomeric(k, 5.0),
+        "c",
+        "torsional_stiffness",
+        1.7e4,
+        3e4,
+    );
     same_as_rebuilt(|c| elastomeric(1.7e4, c), "c", "radial_damping", 5.0, 50.0);
     let m = elastomeric(1.7e4, 5.0);
-    assert_eq!(m.elements()[m.element_id("c").unwrap().0].role(), Role::Coupling);
+    assert_eq!(
+        m.elements()[m.element_id("c").unwrap().0].role(),
+        Role::Coupling
+    );
 
     let gear = |k: f64, mu: f64| {
         let mut b = ModelBuilder::new();
@@ -282,24 +307,39 @@ fn couplings_and_shafts_with_a_new_parameter_match_the_rebuilt_element() {
     same_as_rebuilt(|e| quill(e, 1e-4), "q", "youngs_modulus", 210e9, 190e9);
     same_as_rebuilt(|beta| quill(210e9, beta), "q", "damping_time", 1e-4, 3e-4);
     let m = quill(210e9, 1e-4);
-    assert_eq!(m.elements()[m.element_id("q").unwrap().0].role(), Role::Shaft);
+    assert_eq!(
+        m.elements()[m.element_id("q").unwrap().0].role(),
+        Role::Shaft
+    );
 }
 
 #[test]
 fn bearings_loads_and_speeds_with_a_new_parameter_match_the_rebuilt_element() {
     let ball = |c: f64| {
         let mut b = ModelBuilder::new();
-        b.add_body(RigidBody::new("shaft").mass(2.0).inertia_diag([1e-3, 5e-3, 5e-3]));
+        b.add_body(
+            RigidBody::new("shaft")
+                .mass(2.0)
+                .inertia_diag([1e-3, 5e-3, 5e-3]),
+        );
         b.add_marker(Marker::new("housing", "ground"));
         b.add_connector(
-            BallBearingElement::new("b1", "housing", "shaft", BallBearing::uuv_table1(1).unwrap())
-                .damping(c),
+            BallBearingElement::new(
+                "b1",
+                "housing",
+                "shaft",
+                BallBearing::uuv_table1(1).unwrap(),
+            )
+            .damping(c),
         );
         b.compile().unwrap()
     };
     same_as_rebuilt(ball, "b1", "damping", 0.0, 150.0);
     let m = ball(0.0);
-    assert_eq!(m.elements()[m.element_id("b1").unwrap().0].role(), Role::Bearing);
+    assert_eq!(
+        m.elements()[m.element_id("b1").unwrap().0].role(),
+        Role::Bearing
+    );
 
     let propeller = |p_max: f64| {
         let mut b = ModelBuilder::new();
@@ -317,17 +357,28 @@ fn bearings_loads_and_speeds_with_a_new_parameter_match_the_rebuilt_element() {
     };
     same_as_rebuilt(propeller, "prop", "p_max", 44e6, 30e6);
     let m = propeller(44e6);
-    assert_eq!(m.elements()[m.element_id("prop").unwrap().0].role(), Role::Load);
+    assert_eq!(
+        m.elements()[m.element_id("prop").unwrap().0].role(),
+        Role::Load
+    );
 
     let speed = |w: f64| {
         let mut b = ModelBuilder::new();
         two_disks(&mut b);
-        b.add_connector(SpeedConstraint::new("w", "g", "a", SpeedProfile::Constant(w)));
+        b.add_connector(SpeedConstraint::new(
+            "w",
+            "g",
+            "a",
+            SpeedProfile::Constant(w),
+        ));
         b.compile().unwrap()
     };
     same_as_rebuilt(speed, "w", "speed", 10.0, 12.5);
     let m = speed(10.0);
-    assert_eq!(m.elements()[m.element_id("w").unwrap().0].role(), Role::Prescribed);
+    assert_eq!(
+        m.elements()[m.element_id("w").unwrap().0].role(),
+        Role::Prescribed
+    );
 
     let bearing = |k: f64| {
         use driveline::elements::bushing::BearingParams;
@@ -354,7 +405,10 @@ fn bearings_loads_and_speeds_with_a_new_parameter_match_the_rebuilt_element() {
     };
     same_as_rebuilt(body, "a", "mass", 5.0, 7.0);
     let m = body(5.0);
-    assert_eq!(m.elements()[m.element_id("a").unwrap().0].role(), Role::Body);
+    assert_eq!(
+        m.elements()[m.element_id("a").unwrap().0].role(),
+        Role::Body
+    );
 }
 
 #[test]
@@ -381,7 +435,13 @@ fn rules_are_checked_and_structure_cannot_change() {
 #[test]
 fn every_element_of_the_reference_scenarios_has_a_role() {
     use driveline::io::scenario::Scenario;
-    for name in ["hard_mounted", "resilient", "uuv_shaft", "torsional_chain", "gear_pair"] {
+    for name in [
+        "hard_mounted",
+        "resilient",
+        "uuv_shaft",
+        "torsional_chain",
+        "gear_pair",
+    ] {
         let m = Scenario::open(name).unwrap().compile().unwrap();
         for e in m.elements() {
             // a general 6x6 bushing does not say what it is in the train
@@ -391,7 +451,12 @@ fn every_element_of_the_reference_scenarios_has_a_role() {
             // every parameter reads back finite and passes its own rule
             for (i, info) in e.params().iter().enumerate() {
                 let v = e.param(i);
-                assert!(info.rule.accepts(v), "{name}: {}.{} = {v}", e.name(), info.name);
+                assert!(
+                    info.rule.accepts(v),
+                    "{name}: {}.{} = {v}",
+                    e.name(),
+                    info.name
+                );
             }
         }
     }
@@ -411,11 +476,22 @@ fn spec_attributes_set_by_name_round_trip_through_the_scenario_file() {
         .set_attribute(&bearing, "radial_stiffness", -1.0)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("radial_stiffness must be > 0, got -1 N/m"), "{e}");
-    let e = spec.set_attribute(&bearing, "stiffness", 1.0).unwrap_err().to_string();
-    assert!(e.contains("it has: radial_stiffness, axial_stiffness"), "{e}");
+    assert!(
+        e.contains("radial_stiffness must be > 0, got -1 N/m"),
+        "{e}"
+    );
+    let e = spec
+        .set_attribute(&bearing, "stiffness", 1.0)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("it has: radial_stiffness, axial_stiffness"),
+        "{e}"
+    );
     assert!(spec.set_attribute("no_such_item", "x", 1.0).is_err());
-    let back = Scenario::from_xml(&spec.to_xml(), "set", None).unwrap().spec;
+    let back = Scenario::from_xml(&spec.to_xml(), "set", None)
+        .unwrap()
+        .spec;
     assert_eq!(back.bearings[0].radial_stiffness, 3.5e9);
     assert_eq!(back.gear_meshes[0].backlash, 2e-4);
     assert_eq!(back, spec);

@@ -190,10 +190,21 @@ fn reader_writer_and_tables_agree_for_every_kind() {
         let mut spec = sc.spec.clone();
         fill_all(&mut spec);
         let xml = spec.to_xml();
-        let back = Scenario::from_xml(&xml, "written", Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")))
-            .unwrap_or_else(|e| panic!("{file}: the written file does not read back: {e}\n{xml}"));
-        assert_eq!(back.spec, spec, "{file}: reading what was written changed the spec");
-        assert_eq!(back.spec.to_xml(), xml, "{file}: the writer is not a function of the spec");
+        let back = Scenario::from_xml(
+            &xml,
+            "written",
+            Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")),
+        )
+        .unwrap_or_else(|e| panic!("{file}: the written file does not read back: {e}\n{xml}"));
+        assert_eq!(
+            back.spec, spec,
+            "{file}: reading what was written changed the spec"
+        );
+        assert_eq!(
+            back.spec.to_xml(),
+            xml,
+            "{file}: the writer is not a function of the spec"
+        );
         let doc = roxmltree::Document::parse(&xml).unwrap();
         for top in doc.root_element().children().filter(|n| n.is_element()) {
             let tag = top.tag_name().name();
@@ -207,12 +218,18 @@ fn reader_writer_and_tables_agree_for_every_kind() {
                     el.attributes().map(|a| a.name().to_string()).collect();
                 let acc = accepted(&xml, el.range().start, t);
                 let extra: Vec<&String> = written.difference(&acc).collect();
-                assert!(extra.is_empty(), "{file}: <{t}> written with {extra:?}, which the reader does not accept ({acc:?})");
+                assert!(
+                    extra.is_empty(),
+                    "{file}: <{t}> written with {extra:?}, which the reader does not accept ({acc:?})"
+                );
                 let missing: Vec<&String> = acc
                     .difference(&written)
                     .filter(|a| !alternatives(t).contains(&a.as_str()))
                     .collect();
-                assert!(missing.is_empty(), "{file}: <{t}> accepts {missing:?}, which the writer did not write");
+                assert!(
+                    missing.is_empty(),
+                    "{file}: <{t}> accepts {missing:?}, which the writer did not write"
+                );
             }
         }
     }
@@ -229,8 +246,12 @@ fn every_table_attribute_is_written_under_its_name() {
             let el = doc
                 .root_element()
                 .children()
-                .find(|n| n.tag_name().name() == tag && n.attribute("name") == Some(item.item_name()))
-                .unwrap_or_else(|| panic!("{file}: <{tag} name=\"{}\"> not written", item.item_name()));
+                .find(|n| {
+                    n.tag_name().name() == tag && n.attribute("name") == Some(item.item_name())
+                })
+                .unwrap_or_else(|| {
+                    panic!("{file}: <{tag} name=\"{}\"> not written", item.item_name())
+                });
             for a in item.attributes() {
                 if !a.written(item) {
                     continue;
@@ -239,7 +260,12 @@ fn every_table_attribute_is_written_under_its_name() {
                     .attribute(a.name)
                     .unwrap_or_else(|| panic!("{file}: <{tag}> lacks '{}'", a.name));
                 let v: f64 = text.parse().unwrap();
-                assert_eq!(v.to_bits(), (a.get)(item).to_bits(), "{file}: {tag}.{}", a.name);
+                assert_eq!(
+                    v.to_bits(),
+                    (a.get)(item).to_bits(),
+                    "{file}: {tag}.{}",
+                    a.name
+                );
             }
         }
     }
@@ -278,7 +304,14 @@ fn table_dimensions_match_the_units_of_their_rules() {
                 all.extend(item.components());
                 for a in all {
                     let si = a.dim.units().first().map_or("", |u| u.0);
-                    assert_eq!(si, a.info.unit, "{file}: {} '{}': {}", T::KIND, item.item_name(), a.name);
+                    assert_eq!(
+                        si,
+                        a.info.unit,
+                        "{file}: {} '{}': {}",
+                        T::KIND,
+                        item.item_name(),
+                        a.name
+                    );
                 }
             }
         }

@@ -6,8 +6,8 @@
 //! centre of mass, the Euler equations read `J_s dw/dt + w x J_s w = M` (global axes).
 
 use super::{
-    Connectivity, Element, ElementContext, ElementError, ElementOutput, Output, ParamInfo,
-    Rule, check_params,
+    Connectivity, Element, ElementContext, ElementError, ElementOutput, Output, ParamInfo, Rule,
+    check_params,
 };
 use crate::math::rotation::skew;
 use nalgebra::{Matrix3, Vector3};

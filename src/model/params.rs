@@ -149,10 +149,7 @@ impl ParamInfo {
 
 /// Check every parameter of `infos` (`value(i)` of parameter `i`) against its rule, in
 /// order; the first one that breaks it is the error.
-pub fn check_params(
-    infos: &[ParamInfo],
-    value: impl Fn(usize) -> f64,
-) -> Result<(), ElementError> {
+pub fn check_params(infos: &[ParamInfo], value: impl Fn(usize) -> f64) -> Result<(), ElementError> {
     infos
         .iter()
         .enumerate()
@@ -294,7 +291,9 @@ pub enum ParamError {
     },
     /// The new value would change what the element attaches to or how many equations it
     /// adds.
-    #[error("{kind} '{element}': {attribute} = {value}: the change would alter the model's structure")]
+    #[error(
+        "{kind} '{element}': {attribute} = {value}: the change would alter the model's structure"
+    )]
     Structural {
         /// Element.
         element: String,

@@ -325,95 +325,114 @@ impl ModelSpec {
                 }
             };
         }
-        for s in &self.bushings {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            let mut e = Bushing::new(&s.name, &a, &c)
-                .stiffness(matrix6(&s.stiffness))
-                .damping(matrix6(&s.damping))
-                .preload(s.preload);
-            if let Some(axis) = s.free_spin {
-                e = e.free_spin(axis.index());
-                locks.push((s.name.clone(), a.clone(), c.clone(), axis.index()));
-            }
-            for cv in &s.curves {
-                e = e.table(
-                    cv.dof,
-                    table("bushing", &s.name, "curve", &cv.deflection, &cv.force)?,
-                );
-            }
-            b.add_connector(e);
-        }
-        for s in &self.bearings {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            b.add_connector(Bushing::bearing(&s.name, &a, &c, s.params()));
-        }
-        for s in &self.torsional_springs {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            b.add_connector(TorsionalSpring::new(
-                &s.name,
-                &a,
-                &c,
-                s.stiffness,
-                s.damping,
-            ));
-        }
-        for s in &self.prescribed_speeds {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            let profile = match &s.profile {
-                SpeedProfileSpec::Constant(w) => SpeedProfile::Constant(*w),
-                SpeedProfileSpec::Table { time, speed } => SpeedProfile::Table(table(
-                    "prescribed_speed",
-                    &s.name,
-                    "speed table",
-                    time,
-                    speed,
-                )?),
-            };
-            b.add_connector(SpeedConstraint::new(&s.name, &a, &c, profile));
-        }
-        if !at_rest {
-            for l in &self.loads {
-                self.add_load(&mut b, &fr, l)?;
-            }
-        }
-        for m in &self.mounts {
-            if m.chocked && at_rest {
-                continue;
-            }
-            let pose = mount_frame(&fr, m);
-            let (g, c) = attach_pair(&mut b, &m.name, GROUND, &m.body, &pose);
-            let preload = preloads.get(&m.name).copied().unwrap_or([0.0; 6]);
-            b.add_connector(Bushing::isolator(&m.name, &g, &c, m.params()).preload(preload));
-        }
-        for s in &self.coupling_joints {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            b.add_connector(Bushing::coupling_joint(&s.name, &a, &c, s.params()));
-        }
-        for s in &self.couplings {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            super::build_couplings::add_coupling(&mut b, s, &a, &c)?;
-        }
-        for s in &self.ball_bearings {
-            let (a, c) = fr.attach(&mut b, &s.name, &s.parent, &s.child, &s.origin);
-            // the spin is free: the chock model locks it like a bearing's
-            locks.push((s.name.clone(), a.clone(), c.clone(), 0));
-            super::build_couplings::add_ball_bearing(&mut b, s, &a, &c)?;
-        }
-        for g in &self.gear_meshes {
-            super::build_elements::gear_mesh(&mut b, &fr, self, g)?;
-        }
-        for q in &self.quill_shafts {
-            super::build_elements::quill_shaft(&mut b, &fr, q)?;
-        }
-        for f in &self.flexible_bodies {
-            super::build_elements::flexible_body(&mut b, self, f, at_rest)?;
+        for kind in ElementKind::ALL {
+            self.add_kind(&mut b, &fr, kind, purpose, preloads, &mut locks)?;
         }
         if at_rest {
             super::chock::add_constraints(&mut b, &fr, self, &locks);
         }
         Ok(b)
+    }
+
+    /// Add the elements of kind `kind` (free spins to lock at rest into `locks`).
+    fn add_kind(
+        &self,
+        b: &mut ModelBuilder,
+        fr: &Frames,
+        kind: ElementKind,
+        purpose: Purpose,
+        preloads: &Preloads,
+        locks: &mut Vec<(String, String, String, usize)>,
+    ) -> Result<(), SpecError> {
+        let at_rest = purpose == Purpose::Rest;
+        match kind {
+            ElementKind::Bushing => {
+                for s in &self.bushings {
+                    add_bushing(b, fr, s, locks)?;
+                }
+            }
+            ElementKind::Bearing => {
+                for s in &self.bearings {
+                    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+                    locks.push((s.name.clone(), a.clone(), c.clone(), 0));
+                    b.add_connector(Bushing::bearing(&s.name, &a, &c, s.params()));
+                }
+            }
+            ElementKind::TorsionalSpring => {
+                for s in &self.torsional_springs {
+                    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+                    b.add_connector(TorsionalSpring::new(
+                        &s.name,
+                        &a,
+                        &c,
+                        s.stiffness,
+                        s.damping,
+                    ));
+                }
+            }
+            ElementKind::PrescribedSpeed => {
+                for s in &self.prescribed_speeds {
+                    add_prescribed_speed(b, fr, s)?;
+                }
+            }
+            ElementKind::Load => {
+                if !at_rest {
+                    for l in &self.loads {
+                        self.add_load(b, fr, l)?;
+                    }
+                }
+            }
+            ElementKind::Mount => {
+                for m in &self.mounts {
+                    if m.chocked && at_rest {
+                        continue;
+                    }
+                    let pose = mount_frame(fr, m);
+                    let (g, c) = attach_pair(b, &m.name, GROUND, &m.body, &pose);
+                    let preload = preloads.get(&m.name).copied().unwrap_or([0.0; 6]);
+                    b.add_connector(
+                        Bushing::isolator(&m.name, &g, &c, m.params()).preload(preload),
+                    );
+                }
+            }
+            ElementKind::CouplingJoint => {
+                for s in &self.coupling_joints {
+                    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+                    locks.push((s.name.clone(), a.clone(), c.clone(), 0));
+                    b.add_connector(Bushing::coupling_joint(&s.name, &a, &c, s.params()));
+                }
+            }
+            ElementKind::Coupling => {
+                for s in &self.couplings {
+                    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+                    super::build_couplings::add_coupling(b, s, &a, &c)?;
+                }
+            }
+            ElementKind::BallBearing => {
+                for s in &self.ball_bearings {
+                    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+                    // the spin is free: the chock model locks it like a bearing's
+                    locks.push((s.name.clone(), a.clone(), c.clone(), 0));
+                    super::build_couplings::add_ball_bearing(b, s, &a, &c)?;
+                }
+            }
+            ElementKind::GearMesh => {
+                for g in &self.gear_meshes {
+                    super::build_elements::gear_mesh(b, fr, self, g)?;
+                }
+            }
+            ElementKind::QuillShaft => {
+                for q in &self.quill_shafts {
+                    super::build_elements::quill_shaft(b, fr, q)?;
+                }
+            }
+            ElementKind::FlexibleBody => {
+                for f in &self.flexible_bodies {
+                    super::build_elements::flexible_body(b, self, f, at_rest)?;
+                }
+            }
+        }
+        Ok(())
     }
 
     fn add_load(&self, b: &mut ModelBuilder, fr: &Frames, l: &LoadSpec) -> Result<(), SpecError> {
@@ -465,6 +484,53 @@ impl ModelSpec {
         }
         Ok(())
     }
+}
+
+/// A bushing (its free spin, if any, locked at rest).
+fn add_bushing(
+    b: &mut ModelBuilder,
+    fr: &Frames,
+    s: &BushingSpec,
+    locks: &mut Vec<(String, String, String, usize)>,
+) -> Result<(), SpecError> {
+    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+    let mut e = Bushing::new(&s.name, &a, &c)
+        .stiffness(matrix6(&s.stiffness))
+        .damping(matrix6(&s.damping))
+        .preload(s.preload);
+    if let Some(axis) = s.free_spin {
+        e = e.free_spin(axis.index());
+        locks.push((s.name.clone(), a.clone(), c.clone(), axis.index()));
+    }
+    for cv in &s.curves {
+        e = e.table(
+            cv.dof,
+            table("bushing", &s.name, "curve", &cv.deflection, &cv.force)?,
+        );
+    }
+    b.add_connector(e);
+    Ok(())
+}
+
+/// A prescribed speed, constant or tabulated.
+fn add_prescribed_speed(
+    b: &mut ModelBuilder,
+    fr: &Frames,
+    s: &PrescribedSpeedSpec,
+) -> Result<(), SpecError> {
+    let (a, c) = fr.attach(b, &s.name, &s.parent, &s.child, &s.origin);
+    let profile = match &s.profile {
+        SpeedProfileSpec::Constant(w) => SpeedProfile::Constant(*w),
+        SpeedProfileSpec::Table { time, speed } => SpeedProfile::Table(table(
+            "prescribed_speed",
+            &s.name,
+            "speed table",
+            time,
+            speed,
+        )?),
+    };
+    b.add_connector(SpeedConstraint::new(&s.name, &a, &c, profile));
+    Ok(())
 }
 
 /// Global frame of a mount: at its position on the body, x along its axis.

@@ -21,42 +21,8 @@ pub(super) fn add_coupling(mb: &mut ModelBuilder, c: &CouplingSpec, a: &str, b: 
         CouplingKindSpec::Flange => {
             mb.add_connector(FixedJoint::new(n, a, b).with_role(Role::Coupling));
         }
-        CouplingKindSpec::Gear {
-            radial,
-            bending,
-            torsion,
-            backlash,
-            smoothing,
-            axial,
-            mancuso,
-        } => {
-            let mut g = GearCoupling::new(n, a, b)
-                .radial(radial.stiffness, radial.damping)
-                .bending(bending.stiffness, bending.damping)
-                .torsion(torsion.stiffness, torsion.damping, *backlash, *smoothing);
-            if let Some(x) = axial {
-                g = g
-                    .axial_friction(
-                        x.stiffness,
-                        x.friction,
-                        x.pitch_radius,
-                        x.pressure_angle,
-                        x.friction_force,
-                    )
-                    .axial_damping(x.damping);
-            }
-            if let Some(m) = mancuso {
-                g = g.mancuso(
-                    MancusoParams {
-                        mu: m.friction,
-                        pitch_radius: m.pitch_radius,
-                        contact_angle: m.contact_angle,
-                        crown_radius: m.crown_radius,
-                    },
-                    m.sharpness,
-                );
-            }
-            mb.add_connector(g);
+        CouplingKindSpec::Gear { .. } => {
+            mb.add_connector(gear_coupling(&c.kind, n, a, b));
         }
         CouplingKindSpec::Disc {
             deflection,
@@ -138,3 +104,45 @@ pub(super) fn add_ball_bearing(mb: &mut ModelBuilder, s: &BallBearingSpec, a: &s
     Ok(())
 }
 
+/// The gear coupling of kind `kind` (a `CouplingKindSpec::Gear`) between markers `a`, `b`.
+fn gear_coupling(kind: &CouplingKindSpec, n: &str, a: &str, b: &str) -> GearCoupling {
+    let CouplingKindSpec::Gear {
+        radial,
+        bending,
+        torsion,
+        backlash,
+        smoothing,
+        axial,
+        mancuso,
+    } = kind
+    else {
+        unreachable!("a gear coupling's kind")
+    };
+    let mut g = GearCoupling::new(n, a, b)
+        .radial(radial.stiffness, radial.damping)
+        .bending(bending.stiffness, bending.damping)
+        .torsion(torsion.stiffness, torsion.damping, *backlash, *smoothing);
+    if let Some(x) = axial {
+        g = g
+            .axial_friction(
+                x.stiffness,
+                x.friction,
+                x.pitch_radius,
+                x.pressure_angle,
+                x.friction_force,
+            )
+            .axial_damping(x.damping);
+    }
+    if let Some(m) = mancuso {
+        g = g.mancuso(
+            MancusoParams {
+                mu: m.friction,
+                pitch_radius: m.pitch_radius,
+                contact_angle: m.contact_angle,
+                crown_radius: m.crown_radius,
+            },
+            m.sharpness,
+        );
+    }
+    g
+}

@@ -21,6 +21,50 @@ fn on_axis(fr: &Frames, body: &str, plane: &Vector3<f64>, axis: &Vector3<f64>) -
     c + axis * (plane - c).dot(axis)
 }
 
+/// The element's tooth form of `g` (hand +1 for a right-hand pinion).
+fn helix(g: &GearMeshSpec) -> Helix {
+    match g.helix {
+        HelixSpec::Spur => Helix::Spur,
+        HelixSpec::Single { helix_angle, hand } => Helix::Single {
+            helix_angle,
+            hand: match hand {
+                HandSpec::Right => 1.0,
+                HandSpec::Left => -1.0,
+            },
+        },
+        HelixSpec::Double { helix_angle } => Helix::Double { helix_angle },
+    }
+}
+
+/// The flanks that carry load; `driving_pinion` from the pinion's initial spin about
+/// `axis`.
+fn flanks(spec: &ModelSpec, g: &GearMeshSpec, axis: &Vector3<f64>) -> Result<Flanks, SpecError> {
+    Ok(match g.flanks {
+        FlanksSpec::Both => Flanks::Both,
+        FlanksSpec::Positive => Flanks::Positive,
+        FlanksSpec::Negative => Flanks::Negative,
+        FlanksSpec::DrivingPinion => {
+            let w = spec
+                .bodies
+                .iter()
+                .find(|bd| bd.name == g.pinion)
+                .map(|bd| Vector3::from(bd.angular_velocity).dot(axis))
+                .unwrap_or(0.0);
+            if w > 0.0 {
+                Flanks::Positive
+            } else if w < 0.0 {
+                Flanks::Negative
+            } else {
+                return Err(invalid(
+                    "gear_mesh",
+                    &g.name,
+                    "loaded_flank=\"driving_pinion\" needs the pinion's initial spin speed".into(),
+                ));
+            }
+        }
+    })
+}
+
 /// A gear mesh: markers on the pinion and gear axes in the mesh plane (the spec's frame
 /// origin), a carrier marker at that frame; the frame's x axis is the spin axis.
 pub(super) fn gear_mesh(
@@ -29,13 +73,6 @@ pub(super) fn gear_mesh(
     spec: &ModelSpec,
     g: &GearMeshSpec,
 ) -> R {
-    let spec_pinion_spin = |g: &GearMeshSpec, axis: Vector3<f64>| {
-        spec.bodies
-            .iter()
-            .find(|bd| bd.name == g.pinion)
-            .map(|bd| Vector3::from(bd.angular_velocity).dot(&axis))
-            .unwrap_or(0.0)
-    };
     let frame = fr.frame(&g.carrier, &g.origin);
     let axis = frame.rotation * Vector3::x();
     let plane = frame.translation.vector;
@@ -53,17 +90,7 @@ pub(super) fn gear_mesh(
         &pose(on_axis(fr, &g.gear, &plane, &axis)),
     );
     let cm = attach_at(b, &g.name, &g.carrier, &frame);
-    let helix = match g.helix {
-        HelixSpec::Spur => Helix::Spur,
-        HelixSpec::Single { helix_angle, hand } => Helix::Single {
-            helix_angle,
-            hand: match hand {
-                HandSpec::Right => 1.0,
-                HandSpec::Left => -1.0,
-            },
-        },
-        HelixSpec::Double { helix_angle } => Helix::Double { helix_angle },
-    };
+    let helix = helix(g);
     let mut m = GearMesh::new(&g.name, &pm, &gm, &cm, g.pinion_radius, g.gear_radius);
     if g.kind == MeshKind::Internal {
         m = m.internal();
@@ -97,25 +124,7 @@ pub(super) fn gear_mesh(
         }
     };
     m = m.backlash(g.backlash);
-    m = m.flanks(match g.flanks {
-        FlanksSpec::Both => Flanks::Both,
-        FlanksSpec::Positive => Flanks::Positive,
-        FlanksSpec::Negative => Flanks::Negative,
-        FlanksSpec::DrivingPinion => {
-            let w = spec_pinion_spin(g, axis);
-            if w > 0.0 {
-                Flanks::Positive
-            } else if w < 0.0 {
-                Flanks::Negative
-            } else {
-                return Err(invalid(
-                    "gear_mesh",
-                    &g.name,
-                    "loaded_flank=\"driving_pinion\" needs the pinion's initial spin speed".into(),
-                ));
-            }
-        }
-    });
+    m = m.flanks(flanks(spec, g, &axis)?);
     let z = teeth.unwrap_or(0);
     let h = |v: &[HarmonicSpec], scale: f64| -> Vec<MeshHarmonic> {
         v.iter()
@@ -217,7 +226,6 @@ fn fe_system(
     f: &FlexibleBodySpec,
     st: &[f64],
 ) -> Result<fe::FeSystem, SpecError> {
-    let bad = |e: fe::FeError| invalid("flexible_body", &f.name, e.to_string());
     let o = f.origin.xyz;
     let dir = line_direction(f)?;
     let gx = |s: f64| o[0] + dir * s;
@@ -225,150 +233,174 @@ fn fe_system(
         FlexModelSpec::BeamLine {
             segments,
             point_masses,
-        } => {
-            let s0 = &segments[0];
-            if segments.iter().any(|s| {
-                s.youngs_modulus != s0.youngs_modulus
-                    || s.shear_modulus != s0.shear_modulus
-                    || s.density != s0.density
-            }) {
-                return Err(invalid(
-                    "flexible_body",
-                    &f.name,
-                    "all segments of a line must share one material".into(),
-                ));
-            }
-            let max_len = segments
-                .iter()
-                .map(|s| s.max_element_length)
-                .fold(f64::INFINITY, f64::min);
-            let mut points: Vec<(String, f64)> = st
-                .iter()
-                .enumerate()
-                .map(|(i, &x)| (format!("s{i}"), gx(x)))
-                .collect();
-            // a point mass at an interface or support station shares that station's node
-            let on_station = |x: f64| {
-                st.iter()
-                    .position(|y| (y - x).abs() <= 1e-9 * (1.0 + x.abs()))
-            };
-            let mass_node: Vec<String> = point_masses
-                .iter()
-                .map(|p| match on_station(p.station) {
-                    Some(i) => format!("s{i}"),
-                    None => p.name.clone(),
-                })
-                .collect();
-            for (p, node) in point_masses.iter().zip(&mass_node) {
-                if !points.iter().any(|(n, _)| n == node) {
-                    points.push((node.clone(), gx(p.station)));
-                }
-            }
-            let line = fe::ShaftLineSpec {
-                x_start: gx(s0.x_start),
-                segments: segments
-                    .iter()
-                    .map(|s| fe::Segment {
-                        x_end: gx(s.x_end),
-                        outer: s.outer_diameter,
-                        inner: s.inner_diameter,
-                    })
-                    .collect(),
-                material: Material::new(s0.youngs_modulus, s0.shear_modulus, s0.density)
-                    .map_err(bad)?,
-                max_element_length: max_len,
-                points,
-                shear: ShearModel::Timoshenko,
-                rotary_inertia: true,
-            };
-            let mut model = line.mesh().map_err(bad)?;
-            for (p, node) in point_masses.iter().zip(&mass_node) {
-                model
-                    .add_point_mass(node.as_str(), p.mass, p.polar_inertia, p.diametral_inertia)
-                    .map_err(bad)?;
-            }
-            model.gravity = spec.gravity;
-            model.assemble().map_err(bad)
-        }
+        } => beam_line_system(spec, f, st, segments, point_masses, &gx),
         FlexModelSpec::Imported {
             mass_file,
             stiffness_file,
             nodes,
-        } => {
-            let read = |file: &str| {
-                let text = spec
-                    .assets
-                    .text(file)
-                    .map_err(|e| invalid("flexible_body", &f.name, e.to_string()))?;
-                fe::matrix_market::parse_matrix(&text, std::path::Path::new(file))
-                    .and_then(|m| m.to_sparse())
-                    .map_err(bad)
-            };
-            let k = read(stiffness_file)?;
-            let m = read(mass_file)?;
-            let n = k.nrows();
-            let mut dofs = vec![None; n];
-            let mut fe_nodes = Vec::new();
-            for (i, nd) in nodes.iter().enumerate() {
-                let name = if st
-                    .iter()
-                    .any(|x| (x - nd.station).abs() <= 1e-9 * (1.0 + x.abs()))
-                {
-                    Some(format!("s{}", station_index(st, nd.station)))
-                } else {
-                    None
-                };
-                fe_nodes.push(fe::system::FeNode {
-                    id: i as i64,
-                    name,
-                    position: Some([gx(nd.station), o[1], o[2]]),
-                });
-                for d in 0..6 {
-                    let row = nd.first_dof + d;
-                    if row >= n {
-                        return Err(invalid(
-                            "flexible_body",
-                            &f.name,
-                            format!(
-                                "node at station {} has DOF {row} beyond the {n} matrix rows",
-                                nd.station
-                            ),
-                        ));
-                    }
-                    dofs[row] = Some(fe::system::DofId {
-                        node: i,
-                        dof: d as u8,
-                    });
-                }
-            }
-            let dofs: Vec<_> = dofs
-                .into_iter()
-                .enumerate()
-                .map(|(r, d)| {
-                    d.ok_or_else(|| {
-                        invalid(
-                            "flexible_body",
-                            &f.name,
-                            format!("matrix row {r} belongs to no listed node"),
-                        )
-                    })
-                })
-                .collect::<Result<_, _>>()?;
-            let mut sys = fe::FeSystem::from_parts(
-                k,
-                m,
-                None,
-                fe_nodes,
-                dofs,
-                vec![false; n],
-                [0.0; 3],
-                Vec::new(),
-            )
-            .map_err(bad)?;
-            sys.set_gravity(spec.gravity).map_err(bad)?;
-            Ok(sys)
+        } => imported_system(spec, f, st, (mass_file, stiffness_file), nodes, &gx),
+    }
+}
+
+/// The FE system of a beam line: meshed with the stations (and the point masses') nodes,
+/// one material, the point masses added; `gx` maps a station to global x.
+fn beam_line_system(
+    spec: &ModelSpec,
+    f: &FlexibleBodySpec,
+    st: &[f64],
+    segments: &[SegmentSpec],
+    point_masses: &[PointMassSpec],
+    gx: &dyn Fn(f64) -> f64,
+) -> Result<fe::FeSystem, SpecError> {
+    let bad = |e: fe::FeError| invalid("flexible_body", &f.name, e.to_string());
+    let s0 = &segments[0];
+    if segments.iter().any(|s| {
+        s.youngs_modulus != s0.youngs_modulus
+            || s.shear_modulus != s0.shear_modulus
+            || s.density != s0.density
+    }) {
+        return Err(invalid(
+            "flexible_body",
+            &f.name,
+            "all segments of a line must share one material".into(),
+        ));
+    }
+    let max_len = segments
+        .iter()
+        .map(|s| s.max_element_length)
+        .fold(f64::INFINITY, f64::min);
+    let mut points: Vec<(String, f64)> = st
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| (format!("s{i}"), gx(x)))
+        .collect();
+    // a point mass at an interface or support station shares that station's node
+    let on_station = |x: f64| {
+        st.iter()
+            .position(|y| (y - x).abs() <= 1e-9 * (1.0 + x.abs()))
+    };
+    let mass_node: Vec<String> = point_masses
+        .iter()
+        .map(|p| match on_station(p.station) {
+            Some(i) => format!("s{i}"),
+            None => p.name.clone(),
+        })
+        .collect();
+    for (p, node) in point_masses.iter().zip(&mass_node) {
+        if !points.iter().any(|(n, _)| n == node) {
+            points.push((node.clone(), gx(p.station)));
         }
     }
+    let line = fe::ShaftLineSpec {
+        x_start: gx(s0.x_start),
+        segments: segments
+            .iter()
+            .map(|s| fe::Segment {
+                x_end: gx(s.x_end),
+                outer: s.outer_diameter,
+                inner: s.inner_diameter,
+            })
+            .collect(),
+        material: Material::new(s0.youngs_modulus, s0.shear_modulus, s0.density).map_err(bad)?,
+        max_element_length: max_len,
+        points,
+        shear: ShearModel::Timoshenko,
+        rotary_inertia: true,
+    };
+    let mut model = line.mesh().map_err(bad)?;
+    for (p, node) in point_masses.iter().zip(&mass_node) {
+        model
+            .add_point_mass(node.as_str(), p.mass, p.polar_inertia, p.diametral_inertia)
+            .map_err(bad)?;
+    }
+    model.gravity = spec.gravity;
+    model.assemble().map_err(bad)
+}
+
+/// The FE system of imported Matrix Market matrices with their node map (every matrix row
+/// on a listed node's DOF); `gx` maps a station to global x.
+fn imported_system(
+    spec: &ModelSpec,
+    f: &FlexibleBodySpec,
+    st: &[f64],
+    (mass_file, stiffness_file): (&str, &str),
+    nodes: &[FeNodeSpec],
+    gx: &dyn Fn(f64) -> f64,
+) -> Result<fe::FeSystem, SpecError> {
+    let bad = |e: fe::FeError| invalid("flexible_body", &f.name, e.to_string());
+    let o = f.origin.xyz;
+    let read = |file: &str| {
+        let text = spec
+            .assets
+            .text(file)
+            .map_err(|e| invalid("flexible_body", &f.name, e.to_string()))?;
+        fe::matrix_market::parse_matrix(&text, std::path::Path::new(file))
+            .and_then(|m| m.to_sparse())
+            .map_err(bad)
+    };
+    let k = read(stiffness_file)?;
+    let m = read(mass_file)?;
+    let n = k.nrows();
+    let mut dofs = vec![None; n];
+    let mut fe_nodes = Vec::new();
+    for (i, nd) in nodes.iter().enumerate() {
+        let name = if st
+            .iter()
+            .any(|x| (x - nd.station).abs() <= 1e-9 * (1.0 + x.abs()))
+        {
+            Some(format!("s{}", station_index(st, nd.station)))
+        } else {
+            None
+        };
+        fe_nodes.push(fe::system::FeNode {
+            id: i as i64,
+            name,
+            position: Some([gx(nd.station), o[1], o[2]]),
+        });
+        for d in 0..6 {
+            let row = nd.first_dof + d;
+            if row >= n {
+                return Err(invalid(
+                    "flexible_body",
+                    &f.name,
+                    format!(
+                        "node at station {} has DOF {row} beyond the {n} matrix rows",
+                        nd.station
+                    ),
+                ));
+            }
+            dofs[row] = Some(fe::system::DofId {
+                node: i,
+                dof: d as u8,
+            });
+        }
+    }
+    let dofs: Vec<_> = dofs
+        .into_iter()
+        .enumerate()
+        .map(|(r, d)| {
+            d.ok_or_else(|| {
+                invalid(
+                    "flexible_body",
+                    &f.name,
+                    format!("matrix row {r} belongs to no listed node"),
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut sys = fe::FeSystem::from_parts(
+        k,
+        m,
+        None,
+        fe_nodes,
+        dofs,
+        vec![false; n],
+        [0.0; 3],
+        Vec::new(),
+    )
+    .map_err(bad)?;
+    sys.set_gravity(spec.gravity).map_err(bad)?;
+    Ok(sys)
 }
 
 /// Reduced flexible bodies, by the inputs that determine them (the line's spec, gravity,

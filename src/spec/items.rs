@@ -167,13 +167,11 @@ pub(super) fn set_attribute(
 }
 
 fn set_optional(a: &mut AnalysisSpec, o: &AnalysisOptional, value: f64) -> Result<(), SpecError> {
-    o.info
-        .check(value)
-        .map_err(|error| SpecError::Element {
-            kind: "analysis",
-            item: "analysis".into(),
-            error,
-        })?;
+    o.info.check(value).map_err(|error| SpecError::Element {
+        kind: "analysis",
+        item: "analysis".into(),
+        error,
+    })?;
     *(o.field)(a) = Some(value);
     Ok(())
 }

@@ -20,7 +20,7 @@
 use nalgebra::{Isometry3, Matrix3, Vector3};
 use parry3d_f64::math::Vector as PVec;
 use parry3d_f64::shape::{Ball, Cuboid, Cylinder, Shape};
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 /// Vertices (m) and triangles (vertex indices) of a mesh.
 pub type TriangleMesh = (Vec<[f64; 3]>, Vec<[usize; 3]>);
@@ -56,7 +56,7 @@ pub enum GeometryError {
         /// File.
         path: String,
         /// What is wrong.
-        reason: String,
+        reason: MeshProblem,
     },
 }
 
@@ -192,40 +192,88 @@ impl MassProperties {
     }
 }
 
+/// Why a triangle mesh does not bound a solid with outward normals.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MeshProblem {
+    /// No triangles at all.
+    #[error("has no triangles")]
+    Empty,
+    /// A vertex coordinate is NaN or infinite.
+    #[error("has a non-finite vertex coordinate")]
+    NonFiniteVertex,
+    /// A triangle refers to a vertex index past the end.
+    #[error("triangle {triangle} refers to a vertex that does not exist")]
+    MissingVertex {
+        /// The triangle.
+        triangle: usize,
+    },
+    /// A triangle repeats a vertex.
+    #[error("triangle {triangle} is degenerate (repeated vertex)")]
+    Degenerate {
+        /// The triangle.
+        triangle: usize,
+    },
+    /// A directed edge is used by two faces.
+    #[error(
+        "edge {from}-{to} is used twice in the same direction: the faces are not consistently wound (or the surface is not a manifold)"
+    )]
+    Inconsistent {
+        /// First vertex.
+        from: usize,
+        /// Second vertex.
+        to: usize,
+    },
+    /// An edge belongs to one face only.
+    #[error("edge {from}-{to} belongs to only one face: the surface is not closed")]
+    Open {
+        /// First vertex.
+        from: usize,
+        /// Second vertex.
+        to: usize,
+    },
+    /// The signed volume is not positive.
+    #[error(
+        "signed volume {volume:.6e} m^3 is not positive: the faces are wound inward (normals must point out)"
+    )]
+    Inward {
+        /// The signed volume (m^3).
+        volume: f64,
+    },
+}
+
 /// Check that a triangle mesh bounds a solid with outward normals: no degenerate or
 /// out-of-range triangles, every directed edge used once and its reverse used once (closed
-/// and consistently wound), and a positive signed volume.
-pub fn check_closed_mesh(vertices: &[[f64; 3]], triangles: &[[usize; 3]]) -> Result<(), String> {
+/// and consistently wound), and a positive signed volume. Edges are checked in order, so
+/// the edge named is the same on every run.
+pub fn check_closed_mesh(
+    vertices: &[[f64; 3]],
+    triangles: &[[usize; 3]],
+) -> Result<(), MeshProblem> {
     if triangles.is_empty() {
-        return Err("has no triangles".into());
+        return Err(MeshProblem::Empty);
     }
     if vertices.iter().flatten().any(|v| !v.is_finite()) {
-        return Err("has a non-finite vertex coordinate".into());
+        return Err(MeshProblem::NonFiniteVertex);
     }
-    let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut edges: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     for (k, t) in triangles.iter().enumerate() {
         if t.iter().any(|&i| i >= vertices.len()) {
-            return Err(format!(
-                "triangle {k} refers to a vertex that does not exist"
-            ));
+            return Err(MeshProblem::MissingVertex { triangle: k });
         }
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
-            return Err(format!("triangle {k} is degenerate (repeated vertex)"));
+            return Err(MeshProblem::Degenerate { triangle: k });
         }
         for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
             *edges.entry((a, b)).or_insert(0) += 1;
         }
     }
-    for (&(a, b), &n) in &edges {
+    for (&(from, to), &n) in &edges {
         if n > 1 {
-            return Err(format!(
-                "edge {a}-{b} is used twice in the same direction: the faces are not consistently wound (or the surface is not a manifold)"
-            ));
+            return Err(MeshProblem::Inconsistent { from, to });
         }
-        if !edges.contains_key(&(b, a)) {
-            return Err(format!(
-                "edge {a}-{b} belongs to only one face: the surface is not closed"
-            ));
+        if !edges.contains_key(&(to, from)) {
+            return Err(MeshProblem::Open { from, to });
         }
     }
     let p = |i: usize| Vector3::from(vertices[i]);
@@ -234,9 +282,7 @@ pub fn check_closed_mesh(vertices: &[[f64; 3]], triangles: &[[usize; 3]]) -> Res
         .map(|t| p(t[0]).dot(&p(t[1]).cross(&p(t[2]))) / 6.0)
         .sum();
     if volume.is_nan() || volume <= 0.0 {
-        return Err(format!(
-            "signed volume {volume:.6e} m^3 is not positive: the faces are wound inward (normals must point out)"
-        ));
+        return Err(MeshProblem::Inward { volume });
     }
     Ok(())
 }

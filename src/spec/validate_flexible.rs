@@ -53,7 +53,9 @@ impl ModelSpec {
                     }
                     let table: Vec<_> = SEGMENT_ATTRIBUTES.iter().collect();
                     check_all(k, &f.name, &table, s).map_err(|e| match e {
-                        SpecError::Element { error, .. } => invalid(k, &f.name, w(&error.to_string())),
+                        SpecError::Element { error, .. } => {
+                            invalid(k, &f.name, w(&error.to_string()))
+                        }
                         e => e,
                     })?;
                     bore(k, &f.name, s.inner_diameter, s.outer_diameter)?;

@@ -269,4 +269,3 @@ impl BushingForm {
             .unwrap_or(usize::MAX)
     }
 }
-

@@ -2,8 +2,8 @@
 
 use super::{coincident_points, perpendicular_axes};
 use crate::math::Real;
-use crate::model::{Output, Role};
 use crate::model::connector::{Connector, ConnectorOut, Kinematics};
+use crate::model::{Output, Role};
 
 /// Revolute joint about marker A's x axis; B spins freely about its own x axis.
 #[derive(Clone, Debug)]

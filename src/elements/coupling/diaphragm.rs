@@ -99,12 +99,12 @@ impl DiaphragmPlate {
         // theta(r) = p (r ln r / 2 - r / 4) + c1 r / 2 + c2 / r, theta(a) = theta(b) = 0
         let f = |r: f64| p * (0.5 * r * r.ln() - 0.25 * r);
         let m = nalgebra::Matrix2::new(a / 2.0, 1.0 / a, b / 2.0, 1.0 / b);
-        let c = m
-            .lu()
-            .solve(&nalgebra::Vector2::new(-f(a), -f(b)))
-            .ok_or(ElementError::Singular {
-                what: "plate conditions",
-            })?;
+        let c =
+            m.lu()
+                .solve(&nalgebra::Vector2::new(-f(a), -f(b)))
+                .ok_or(ElementError::Singular {
+                    what: "plate conditions",
+                })?;
         let big = |r: f64| {
             p * (0.25 * r * r * r.ln() - 0.25 * r * r) + c[0] * r * r / 4.0 + c[1] * r.ln()
         };

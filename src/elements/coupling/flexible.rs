@@ -16,8 +16,8 @@
 //! ```
 
 use super::{
-    Deflection, ELASTOMERIC_PARAMS, KC, TWIST_MEMORY, apply, check_coefficient_table,
-    commit_twist, deflection, init_twist,
+    Deflection, ELASTOMERIC_PARAMS, KC, TWIST_MEMORY, apply, check_coefficient_table, commit_twist,
+    deflection, init_twist,
 };
 use crate::math::Real;
 use crate::math::table::Table;
@@ -214,7 +214,13 @@ impl FlexibleCoupling {
     /// `[k_x, k_y, k_z, k_theta_x, k_theta_y, k_theta_z]` (radial, radial, axial, bending,
     /// bending, torsion), SI units. The paper requires `k_x = k_y`, `k_theta_x = k_theta_y`
     /// (and the same for damping); unequal values are rejected when the model compiles.
-    pub fn from_uuv_paper_diagonals(name: &str, a: &str, b: &str, k: [f64; 6], c: [f64; 6]) -> Self {
+    pub fn from_uuv_paper_diagonals(
+        name: &str,
+        a: &str,
+        b: &str,
+        k: [f64; 6],
+        c: [f64; 6],
+    ) -> Self {
         let mut s = Self::new(name, a, b);
         s.core = ElasticCore {
             axial: AxialLaw::Linear(KC::new(k[2], c[2])),

@@ -50,8 +50,11 @@ const WITH_AXIAL: [ParamInfo; 14] = concat_params(&[&GEAR_COUPLING_PARAMS, &AXIA
 /// The parameters of a gear coupling with Mancuso's moments.
 const WITH_MANCUSO: [ParamInfo; 13] = concat_params(&[&GEAR_COUPLING_PARAMS, &MANCUSO_PARAMS]);
 /// The parameters of a gear coupling with both.
-const WITH_BOTH: [ParamInfo; 19] =
-    concat_params(&[&GEAR_COUPLING_PARAMS, &AXIAL_FRICTION_PARAMS, &MANCUSO_PARAMS]);
+const WITH_BOTH: [ParamInfo; 19] = concat_params(&[
+    &GEAR_COUPLING_PARAMS,
+    &AXIAL_FRICTION_PARAMS,
+    &MANCUSO_PARAMS,
+]);
 
 /// A backlash needs a smoothing sharpness > 0 (the dead zone is smoothed).
 pub fn check_backlash(backlash: f64, smoothing: f64) -> Result<(), ElementError> {

@@ -12,7 +12,10 @@ impl GearMesh {
     /// Geometry in the carrier frame from the initial centres in memory: unit vector `e`
     /// (pinion towards gear for external, ring centre towards pinion for internal), the
     /// tangent `t = x e`, and the levers of the pitch point from both centres.
-    pub(super) fn geometry(&self, mem: &[f64]) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    pub(super) fn geometry(
+        &self,
+        mem: &[f64],
+    ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
         let c1 = Vector3::new(mem[M_C1], mem[M_C1 + 1], mem[M_C1 + 2]);
         let c2 = Vector3::new(mem[M_C2], mem[M_C2 + 1], mem[M_C2 + 2]);
         let mut d = match self.kind {

@@ -150,7 +150,11 @@ pub const GEAR_MESH_GEOMETRY: [ParamInfo; 4] = [
 ];
 
 /// An internal (ring) gear must be larger than its pinion.
-pub fn check_sizes(kind: MeshKind, pinion_radius: f64, gear_radius: f64) -> Result<(), ElementError> {
+pub fn check_sizes(
+    kind: MeshKind,
+    pinion_radius: f64,
+    gear_radius: f64,
+) -> Result<(), ElementError> {
     if kind == MeshKind::Internal && gear_radius <= pinion_radius {
         return Err(ElementError::inconsistent(
             "an internal (ring) gear must be larger than its pinion",
@@ -322,7 +326,6 @@ impl GearMesh {
             _ => 0.0,
         }
     }
-
 }
 
 impl Connector for GearMesh {

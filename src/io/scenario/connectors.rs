@@ -435,7 +435,8 @@ pub(super) fn write_mount(m: &MountSpec) -> X {
         .a("name", m.name.clone())
         .a("link", m.body.clone())
         .v("axis", &m.axis);
-    let x = write_table(x, m.attributes(), m).a("chocked", if m.chocked { "true" } else { "false" });
+    let x =
+        write_table(x, m.attributes(), m).a("chocked", if m.chocked { "true" } else { "false" });
     if m.position == [0.0; 3] {
         x
     } else {
@@ -513,7 +514,11 @@ pub(super) fn quill_shaft(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
     (q.name, q.parent, q.child, q.origin) = two_body(r, e, &kids, None)?;
     read_all(e, &crate::spec::attributes::QUILL_ATTRIBUTES, &mut q)?;
     q.split_mass = e.flag("split_mass", false)?;
-    read_all(e, &crate::spec::attributes::QUILL_DAMPING_ATTRIBUTES, &mut q)?;
+    read_all(
+        e,
+        &crate::spec::attributes::QUILL_DAMPING_ATTRIBUTES,
+        &mut q,
+    )?;
     r.spec.quill_shafts.push(q);
     Ok(())
 }
@@ -521,7 +526,11 @@ pub(super) fn quill_shaft(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
 /// `<quill_shaft>` in plain SI numbers.
 pub(super) fn write_quill_shaft(q: &QuillShaftSpec) -> X {
     use crate::spec::attributes::{QUILL_ATTRIBUTES, QUILL_DAMPING_ATTRIBUTES};
-    let x = write_table(two("quill_shaft", &q.name, &q.parent, &q.child), &QUILL_ATTRIBUTES, q)
-        .a("split_mass", if q.split_mass { "true" } else { "false" });
+    let x = write_table(
+        two("quill_shaft", &q.name, &q.parent, &q.child),
+        &QUILL_ATTRIBUTES,
+        q,
+    )
+    .a("split_mass", if q.split_mass { "true" } else { "false" });
     write_table(x, &QUILL_DAMPING_ATTRIBUTES, q).origin(&q.origin)
 }

@@ -240,7 +240,10 @@ pub(super) fn ball_bearing(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
         };
         BallBearingSource::Table1(n)
     } else {
-        let (clearance, angle) = (DEEP_GROOVE_ATTRIBUTES[0].name, ANGULAR_CONTACT_ATTRIBUTES[0].name);
+        let (clearance, angle) = (
+            DEEP_GROOVE_ATTRIBUTES[0].name,
+            ANGULAR_CONTACT_ATTRIBUTES[0].name,
+        );
         let arrangement = match (e.opt(clearance), e.opt(angle)) {
             (Some(_), Some(_)) => {
                 return Err(e.attr_err(
@@ -303,7 +306,11 @@ pub(super) fn write_coupling(c: &CouplingSpec) -> X {
         CouplingKindSpec::Flange | CouplingKindSpec::Elastomeric { .. } => {}
         CouplingKindSpec::Gear { axial, mancuso, .. } => {
             if let Some(a) = axial {
-                x = x.k(write_table(X::new("axial_friction"), &AXIAL_FRICTION_ATTRIBUTES, a));
+                x = x.k(write_table(
+                    X::new("axial_friction"),
+                    &AXIAL_FRICTION_ATTRIBUTES,
+                    a,
+                ));
             }
             if let Some(m) = mancuso {
                 x = x.k(write_table(X::new("mancuso"), &MANCUSO_ATTRIBUTES, m));

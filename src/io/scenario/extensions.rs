@@ -91,8 +91,8 @@ fn analysis(e: &El<'_, '_>) -> R<AnalysisSpec> {
     for o in &ANALYSIS_OPTIONAL {
         *(o.field)(&mut a) = e.num_opt(o.info.name, o.dim)?;
     }
-    a.start_from_rest =
-        e.choice("start", &["as_given", "rest_equilibrium"], Some("as_given"))? == "rest_equilibrium";
+    a.start_from_rest = e.choice("start", &["as_given", "rest_equilibrium"], Some("as_given"))?
+        == "rest_equilibrium";
     Ok(a)
 }
 

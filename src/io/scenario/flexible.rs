@@ -80,7 +80,9 @@ fn of_tag<'b, 'a, 'i>(
 /// Read a `<flexible_body>`.
 pub(super) fn flexible_body(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
     let mut allowed = vec!["name", "modes"];
-    allowed.extend(names(CUTOFF_ATTRIBUTES.iter().chain(&MODAL_DAMPING_ATTRIBUTES)));
+    allowed.extend(names(
+        CUTOFF_ATTRIBUTES.iter().chain(&MODAL_DAMPING_ATTRIBUTES),
+    ));
     e.attrs(&allowed)?;
     let kids = e.children(&[
         "origin",
@@ -257,12 +259,12 @@ pub(super) fn write_flexible_body(f: &FlexibleBodySpec) -> X {
             s,
         )
         .a(
-                "type",
-                match s.kind {
-                    SupportKind::Lateral => "lateral",
-                    SupportKind::LateralAxial => "lateral_axial",
-                },
-            ));
+            "type",
+            match s.kind {
+                SupportKind::Lateral => "lateral",
+                SupportKind::LateralAxial => "lateral_axial",
+            },
+        ));
     }
     x
 }

@@ -276,7 +276,11 @@ pub(super) fn write_gear_mesh(g: &GearMeshSpec) -> X {
     }
     x = x.origin(&g.origin);
     for (tag, hs, table) in [
-        ("stiffness_harmonic", &g.stiffness_harmonics, &STIFFNESS_HARMONIC_ATTRIBUTES),
+        (
+            "stiffness_harmonic",
+            &g.stiffness_harmonics,
+            &STIFFNESS_HARMONIC_ATTRIBUTES,
+        ),
         ("te_harmonic", &g.te_harmonics, &TE_HARMONIC_ATTRIBUTES),
     ] {
         for h in hs {

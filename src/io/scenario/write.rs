@@ -287,32 +287,30 @@ fn element_kind(spec: &ModelSpec, kind: ElementKind, out: &mut Vec<X>) {
     match kind {
         ElementKind::Bushing => out.extend(spec.bushings.iter().map(c::write_bushing)),
         ElementKind::Bearing => out.extend(spec.bearings.iter().map(c::write_bearing)),
-        ElementKind::TorsionalSpring => out.extend(
-            spec.torsional_springs
-                .iter()
-                .map(c::write_torsional_spring),
-        ),
-        ElementKind::PrescribedSpeed => out.extend(
-            spec.prescribed_speeds
-                .iter()
-                .map(c::write_prescribed_speed),
-        ),
+        ElementKind::TorsionalSpring => {
+            out.extend(spec.torsional_springs.iter().map(c::write_torsional_spring))
+        }
+        ElementKind::PrescribedSpeed => {
+            out.extend(spec.prescribed_speeds.iter().map(c::write_prescribed_speed))
+        }
         ElementKind::Load => out.extend(spec.loads.iter().map(c::write_load)),
         ElementKind::Mount => out.extend(spec.mounts.iter().map(c::write_mount)),
         ElementKind::CouplingJoint => {
             out.extend(spec.coupling_joints.iter().map(c::write_coupling_joint))
         }
         ElementKind::Coupling => out.extend(spec.couplings.iter().map(couplings::write_coupling)),
-        ElementKind::BallBearing => out.extend(
-            spec.ball_bearings
-                .iter()
-                .map(couplings::write_ball_bearing),
-        ),
-        ElementKind::GearMesh => out.extend(spec.gear_meshes.iter().map(gear_mesh::write_gear_mesh)),
-        ElementKind::QuillShaft => out.extend(spec.quill_shafts.iter().map(c::write_quill_shaft)),
-        ElementKind::FlexibleBody => {
-            out.extend(spec.flexible_bodies.iter().map(flexible::write_flexible_body))
+        ElementKind::BallBearing => {
+            out.extend(spec.ball_bearings.iter().map(couplings::write_ball_bearing))
         }
+        ElementKind::GearMesh => {
+            out.extend(spec.gear_meshes.iter().map(gear_mesh::write_gear_mesh))
+        }
+        ElementKind::QuillShaft => out.extend(spec.quill_shafts.iter().map(c::write_quill_shaft)),
+        ElementKind::FlexibleBody => out.extend(
+            spec.flexible_bodies
+                .iter()
+                .map(flexible::write_flexible_body),
+        ),
     }
 }
 

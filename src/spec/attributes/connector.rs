@@ -51,20 +51,19 @@ impl Item for TorsionalSpringSpec {
 
 /// The attribute of a constant `<prescribed_speed>` (a tabulated one has none: its speeds
 /// are a `<table>`).
-pub const PRESCRIBED_SPEED_ATTRIBUTES: [Attribute<PrescribedSpeedSpec>; 1] =
-    [Attribute::required(
-        SPEED_PARAMS[0],
-        Dim::AngularVelocity,
-        |s| match s.profile {
-            SpeedProfileSpec::Constant(w) => w,
-            SpeedProfileSpec::Table { .. } => f64::NAN,
-        },
-        |s, v| {
-            if let SpeedProfileSpec::Constant(w) = &mut s.profile {
-                *w = v;
-            }
-        },
-    )];
+pub const PRESCRIBED_SPEED_ATTRIBUTES: [Attribute<PrescribedSpeedSpec>; 1] = [Attribute::required(
+    SPEED_PARAMS[0],
+    Dim::AngularVelocity,
+    |s| match s.profile {
+        SpeedProfileSpec::Constant(w) => w,
+        SpeedProfileSpec::Table { .. } => f64::NAN,
+    },
+    |s, v| {
+        if let SpeedProfileSpec::Constant(w) = &mut s.profile {
+            *w = v;
+        }
+    },
+)];
 
 impl Item for PrescribedSpeedSpec {
     const KIND: &'static str = ElementKind::PrescribedSpeed.tag();
@@ -197,7 +196,11 @@ pub const MOUNT_DAMPING_ATTRIBUTES: [Attribute<MountSpec>; 2] = [
         Dim::Damping,
         Some(0.0),
         Write::Always,
-        in_variant!(MountSpec, damping, MountDampingSpec::Coefficients { radial }),
+        in_variant!(
+            MountSpec,
+            damping,
+            MountDampingSpec::Coefficients { radial }
+        ),
     ),
 ];
 /// The damping time of `<mount damping_time>`.

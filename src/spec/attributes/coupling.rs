@@ -41,25 +41,75 @@ macro_rules! nz {
 
 /// The attributes of `<coupling type="gear">`.
 pub const GEAR_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 8] = [
-    sd!(GEAR_COUPLING_PARAMS, "radial_stiffness", Dim::Stiffness, Gear, radial.stiffness),
-    sd!(GEAR_COUPLING_PARAMS, "radial_damping", Dim::Damping, Gear, radial.damping),
-    sd!(GEAR_COUPLING_PARAMS, "bending_stiffness", Dim::RotationalStiffness, Gear, bending.stiffness),
-    sd!(GEAR_COUPLING_PARAMS, "bending_damping", Dim::RotationalDamping, Gear, bending.damping),
-    sd!(GEAR_COUPLING_PARAMS, "torsional_stiffness", Dim::RotationalStiffness, Gear, torsion.stiffness),
-    sd!(GEAR_COUPLING_PARAMS, "torsional_damping", Dim::RotationalDamping, Gear, torsion.damping),
-    nz!(param(&GEAR_COUPLING_PARAMS, "backlash"), Dim::Angle, Gear, backlash),
-    nz!(param(&GEAR_COUPLING_PARAMS, "smoothing"), Dim::Angle, Gear, smoothing),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "radial_stiffness",
+        Dim::Stiffness,
+        Gear,
+        radial.stiffness
+    ),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "radial_damping",
+        Dim::Damping,
+        Gear,
+        radial.damping
+    ),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "bending_stiffness",
+        Dim::RotationalStiffness,
+        Gear,
+        bending.stiffness
+    ),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "bending_damping",
+        Dim::RotationalDamping,
+        Gear,
+        bending.damping
+    ),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "torsional_stiffness",
+        Dim::RotationalStiffness,
+        Gear,
+        torsion.stiffness
+    ),
+    sd!(
+        GEAR_COUPLING_PARAMS,
+        "torsional_damping",
+        Dim::RotationalDamping,
+        Gear,
+        torsion.damping
+    ),
+    nz!(
+        param(&GEAR_COUPLING_PARAMS, "backlash"),
+        Dim::Angle,
+        Gear,
+        backlash
+    ),
+    nz!(
+        param(&GEAR_COUPLING_PARAMS, "smoothing"),
+        Dim::Angle,
+        Gear,
+        smoothing
+    ),
 ];
 
 /// The attributes of a gear coupling's `<axial_friction>` (messages name them
 /// `axial_friction.<attribute>`, as the element's parameters).
 pub const AXIAL_FRICTION_ATTRIBUTES: [Attribute<GearAxialSpec>; 6] = [
-    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[0], Dim::Stiffness, stiffness).named("stiffness"),
+    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[0], Dim::Stiffness, stiffness)
+        .named("stiffness"),
     attr!(opt GearAxialSpec, AXIAL_FRICTION_PARAMS[1], Dim::Damping, 0.0, damping).named("damping"),
     attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[2], Dim::Ratio, friction).named("friction"),
-    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[3], Dim::Length, pitch_radius).named("pitch_radius"),
-    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[4], Dim::Angle, pressure_angle).named("pressure_angle"),
-    attr!(opt GearAxialSpec, AXIAL_FRICTION_PARAMS[5], Dim::Force, 0.0, friction_force).named("friction_force"),
+    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[3], Dim::Length, pitch_radius)
+        .named("pitch_radius"),
+    attr!(req GearAxialSpec, AXIAL_FRICTION_PARAMS[4], Dim::Angle, pressure_angle)
+        .named("pressure_angle"),
+    attr!(opt GearAxialSpec, AXIAL_FRICTION_PARAMS[5], Dim::Force, 0.0, friction_force)
+        .named("friction_force"),
 ];
 
 /// The attributes of a gear coupling's `<mancuso>`.
@@ -73,13 +123,54 @@ pub const MANCUSO_ATTRIBUTES: [Attribute<MancusoSpec>; 5] = [
 
 /// The attributes of `<coupling type="disc">` (its axial curve is a table).
 pub const DISC_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 7] = [
-    nz!(param(&DISC_PARAMS, "axial_damping"), Dim::Damping, Disc, axial_damping),
-    sd!(DISC_PARAMS, "radial_stiffness", Dim::Stiffness, Disc, radial.stiffness),
-    sd!(DISC_PARAMS, "radial_damping", Dim::Damping, Disc, radial.damping),
-    sd!(DISC_PARAMS, "bending_stiffness", Dim::RotationalStiffness, Disc, bending.stiffness),
-    sd!(DISC_PARAMS, "bending_damping", Dim::RotationalDamping, Disc, bending.damping),
-    sd!(DISC_PARAMS, "torsional_stiffness", Dim::RotationalStiffness, Disc, torsion.stiffness),
-    sd!(DISC_PARAMS, "torsional_damping", Dim::RotationalDamping, Disc, torsion.damping),
+    nz!(
+        param(&DISC_PARAMS, "axial_damping"),
+        Dim::Damping,
+        Disc,
+        axial_damping
+    ),
+    sd!(
+        DISC_PARAMS,
+        "radial_stiffness",
+        Dim::Stiffness,
+        Disc,
+        radial.stiffness
+    ),
+    sd!(
+        DISC_PARAMS,
+        "radial_damping",
+        Dim::Damping,
+        Disc,
+        radial.damping
+    ),
+    sd!(
+        DISC_PARAMS,
+        "bending_stiffness",
+        Dim::RotationalStiffness,
+        Disc,
+        bending.stiffness
+    ),
+    sd!(
+        DISC_PARAMS,
+        "bending_damping",
+        Dim::RotationalDamping,
+        Disc,
+        bending.damping
+    ),
+    sd!(
+        DISC_PARAMS,
+        "torsional_stiffness",
+        Dim::RotationalStiffness,
+        Disc,
+        torsion.stiffness
+    ),
+    sd!(
+        DISC_PARAMS,
+        "torsional_damping",
+        Dim::RotationalDamping,
+        Disc,
+        torsion.damping
+    ),
 ];
 
 /// A number of a diaphragm coupling's plate.
@@ -108,39 +199,116 @@ pub const DIAPHRAGM_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 11] = [
         Dim::Ratio,
         Some(0.3),
         Write::Always,
-        in_variant!(CouplingSpec, kind, CouplingKindSpec::Diaphragm { plate }.poisson),
+        in_variant!(
+            CouplingSpec,
+            kind,
+            CouplingKindSpec::Diaphragm { plate }.poisson
+        ),
     ),
-    nz!(param(&DIAPHRAGM_TABLE_PARAMS, "axial_damping"), Dim::Damping, Diaphragm, axial_damping),
+    nz!(
+        param(&DIAPHRAGM_TABLE_PARAMS, "axial_damping"),
+        Dim::Damping,
+        Diaphragm,
+        axial_damping
+    ),
     nz!(
         param(&DIAPHRAGM_TABLE_PARAMS, "bending_damping"),
         Dim::RotationalDamping,
         Diaphragm,
         bending_damping
     ),
-    sd!(DIAPHRAGM_TABLE_PARAMS, "radial_stiffness", Dim::Stiffness, Diaphragm, radial.stiffness),
-    sd!(DIAPHRAGM_TABLE_PARAMS, "radial_damping", Dim::Damping, Diaphragm, radial.damping),
-    sd!(DIAPHRAGM_TABLE_PARAMS, "torsional_stiffness", Dim::RotationalStiffness, Diaphragm, torsion.stiffness),
-    sd!(DIAPHRAGM_TABLE_PARAMS, "torsional_damping", Dim::RotationalDamping, Diaphragm, torsion.damping),
+    sd!(
+        DIAPHRAGM_TABLE_PARAMS,
+        "radial_stiffness",
+        Dim::Stiffness,
+        Diaphragm,
+        radial.stiffness
+    ),
+    sd!(
+        DIAPHRAGM_TABLE_PARAMS,
+        "radial_damping",
+        Dim::Damping,
+        Diaphragm,
+        radial.damping
+    ),
+    sd!(
+        DIAPHRAGM_TABLE_PARAMS,
+        "torsional_stiffness",
+        Dim::RotationalStiffness,
+        Diaphragm,
+        torsion.stiffness
+    ),
+    sd!(
+        DIAPHRAGM_TABLE_PARAMS,
+        "torsional_damping",
+        Dim::RotationalDamping,
+        Diaphragm,
+        torsion.damping
+    ),
 ];
 
 /// The attribute of `<coupling type="fluid">` (its coefficients are tables).
-pub const FLUID_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 1] = [nz!(
-    FLUID_PARAMS[0],
-    Dim::AngularVelocity,
-    Fluid,
-    slip
-)];
+pub const FLUID_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 1] =
+    [nz!(FLUID_PARAMS[0], Dim::AngularVelocity, Fluid, slip)];
 
 /// The attributes of `<coupling type="elastomeric">`.
 pub const ELASTOMERIC_COUPLING_ATTRIBUTES: [Attribute<CouplingSpec>; 8] = [
-    sd!(ELASTOMERIC_PARAMS, "axial_stiffness", Dim::Stiffness, Elastomeric, axial.stiffness),
-    sd!(ELASTOMERIC_PARAMS, "axial_damping", Dim::Damping, Elastomeric, axial.damping),
-    sd!(ELASTOMERIC_PARAMS, "radial_stiffness", Dim::Stiffness, Elastomeric, radial.stiffness),
-    sd!(ELASTOMERIC_PARAMS, "radial_damping", Dim::Damping, Elastomeric, radial.damping),
-    sd!(ELASTOMERIC_PARAMS, "bending_stiffness", Dim::RotationalStiffness, Elastomeric, bending.stiffness),
-    sd!(ELASTOMERIC_PARAMS, "bending_damping", Dim::RotationalDamping, Elastomeric, bending.damping),
-    sd!(ELASTOMERIC_PARAMS, "torsional_stiffness", Dim::RotationalStiffness, Elastomeric, torsion.stiffness),
-    sd!(ELASTOMERIC_PARAMS, "torsional_damping", Dim::RotationalDamping, Elastomeric, torsion.damping),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "axial_stiffness",
+        Dim::Stiffness,
+        Elastomeric,
+        axial.stiffness
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "axial_damping",
+        Dim::Damping,
+        Elastomeric,
+        axial.damping
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "radial_stiffness",
+        Dim::Stiffness,
+        Elastomeric,
+        radial.stiffness
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "radial_damping",
+        Dim::Damping,
+        Elastomeric,
+        radial.damping
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "bending_stiffness",
+        Dim::RotationalStiffness,
+        Elastomeric,
+        bending.stiffness
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "bending_damping",
+        Dim::RotationalDamping,
+        Elastomeric,
+        bending.damping
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "torsional_stiffness",
+        Dim::RotationalStiffness,
+        Elastomeric,
+        torsion.stiffness
+    ),
+    sd!(
+        ELASTOMERIC_PARAMS,
+        "torsional_damping",
+        Dim::RotationalDamping,
+        Elastomeric,
+        torsion.damping
+    ),
 ];
 
 impl CouplingKindSpec {
@@ -217,7 +385,11 @@ impl Item for CouplingSpec {
         let mut v = Vec::new();
         if let CouplingKindSpec::Gear { axial, mancuso, .. } = &self.kind {
             if axial.is_some() {
-                v.extend(AXIAL_FRICTION_ATTRIBUTES.iter().map(|a| a.info.name.to_string()));
+                v.extend(
+                    AXIAL_FRICTION_ATTRIBUTES
+                        .iter()
+                        .map(|a| a.info.name.to_string()),
+                );
             }
             if mancuso.is_some() {
                 v.extend(MANCUSO_ATTRIBUTES.iter().map(|a| a.info.name.to_string()));
@@ -253,20 +425,61 @@ macro_rules! geometry {
 
 /// The pitch diameter of `<ball_bearing>` with an explicit geometry (then its
 /// `ball_count`, an integer).
-pub const BALL_PITCH_ATTRIBUTES: [Attribute<BallBearingSpec>; 1] =
-    [geometry!("pitch_diameter", "m", Dim::Length, None, pitch_diameter)];
+pub const BALL_PITCH_ATTRIBUTES: [Attribute<BallBearingSpec>; 1] = [geometry!(
+    "pitch_diameter",
+    "m",
+    Dim::Length,
+    None,
+    pitch_diameter
+)];
 /// The ball and groove sizes of `<ball_bearing>` with an explicit geometry.
 pub const BALL_SIZE_ATTRIBUTES: [Attribute<BallBearingSpec>; 3] = [
     geometry!("ball_diameter", "m", Dim::Length, None, ball_diameter),
-    geometry!("inner_groove_radius", "m", Dim::Length, None, inner_groove_radius),
-    geometry!("outer_groove_radius", "m", Dim::Length, None, outer_groove_radius),
+    geometry!(
+        "inner_groove_radius",
+        "m",
+        Dim::Length,
+        None,
+        inner_groove_radius
+    ),
+    geometry!(
+        "outer_groove_radius",
+        "m",
+        Dim::Length,
+        None,
+        outer_groove_radius
+    ),
 ];
 /// The materials of `<ball_bearing>` with an explicit geometry (default steel).
 pub const BALL_MATERIAL_ATTRIBUTES: [Attribute<BallBearingSpec>; 4] = [
-    geometry!("ball_modulus", "Pa", Dim::Modulus, Some(Material::STEEL.elastic_modulus), ball_material.elastic_modulus),
-    geometry!("ball_poisson", "", Dim::Ratio, Some(Material::STEEL.poisson_ratio), ball_material.poisson_ratio),
-    geometry!("ring_modulus", "Pa", Dim::Modulus, Some(Material::STEEL.elastic_modulus), ring_material.elastic_modulus),
-    geometry!("ring_poisson", "", Dim::Ratio, Some(Material::STEEL.poisson_ratio), ring_material.poisson_ratio),
+    geometry!(
+        "ball_modulus",
+        "Pa",
+        Dim::Modulus,
+        Some(Material::STEEL.elastic_modulus),
+        ball_material.elastic_modulus
+    ),
+    geometry!(
+        "ball_poisson",
+        "",
+        Dim::Ratio,
+        Some(Material::STEEL.poisson_ratio),
+        ball_material.poisson_ratio
+    ),
+    geometry!(
+        "ring_modulus",
+        "Pa",
+        Dim::Modulus,
+        Some(Material::STEEL.elastic_modulus),
+        ring_material.elastic_modulus
+    ),
+    geometry!(
+        "ring_poisson",
+        "",
+        Dim::Ratio,
+        Some(Material::STEEL.poisson_ratio),
+        ring_material.poisson_ratio
+    ),
 ];
 
 /// The arrangement number of a ball bearing's explicit geometry (variant `$V`, field `$f`).

@@ -114,7 +114,8 @@ pub const MESH_DAMPING_RATIO: Attribute<GearMeshSpec> = one_of!(
     MeshDampingSpec::Ratio
 );
 /// `backlash`.
-pub const MESH_BACKLASH: Attribute<GearMeshSpec> = attr!(opt GearMeshSpec, param(&GEAR_MESH_PARAMS, "backlash"), Dim::Length, 0.0, backlash);
+pub const MESH_BACKLASH: Attribute<GearMeshSpec> =
+    attr!(opt GearMeshSpec, param(&GEAR_MESH_PARAMS, "backlash"), Dim::Length, 0.0, backlash);
 
 impl GearMeshSpec {
     /// Its attributes for its alternatives, in the order they are written: the radii, the
