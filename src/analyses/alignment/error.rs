@@ -81,7 +81,7 @@ pub enum LineProblem {
         /// the coupling
         coupling: String,
         /// what is wrong (from the parameters' own check)
-        reason: String,
+        reason: crate::model::ElementError,
     },
     /// A gear coupling's transmitted torque is not finite.
     #[error("coupling '{name}': torque must be finite")]

@@ -247,7 +247,7 @@ fn coupling_kind(cp: &CouplingSpec, name: &str) -> Result<CouplingKind, SpecChai
         CouplingKindSpec::Diaphragm { plate, .. } => CouplingKind::Gear {
             bending_stiffness: plate
                 .bending_stiffness()
-                .map_err(|e| unsupported("coupling", name, e))?,
+                .map_err(|e| unsupported("coupling", name, e.to_string()))?,
             mancuso: None,
         },
         CouplingKindSpec::Flange => unreachable!("a flange joins one station"),
