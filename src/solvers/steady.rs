@@ -351,57 +351,18 @@ impl SteadyOptions {
         let mut s = 1.0;
         for it in 0..self.max_iterations {
             state.t = t0;
-            steady_velocity(model, &reference, &pat, s, state);
-            w.jacobian(model, params, state, it)?;
-            // speed direction in velocity space at this configuration
-            w.trial.clone_from(state);
-            steady_velocity(model, &reference, &pat, 1.0, &mut w.trial);
-            w.vdir.copy_from_slice(&w.trial.v);
-            if prescribed {
-                s = prescribed_speed(model, params, &mut w, state, t0)?;
-                steady_velocity(model, &reference, &pat, s, state);
-                w.residual(model, params, state, it)?;
-            } else {
-                border(model, &mut w, &pat, it, s)?;
-            }
-            w.rhs[..n_dof].copy_from_slice(&w.forces);
-            for m in 0..n_mult {
-                w.rhs[n_dof + m] = -w.phi[m];
-            }
-            if !prescribed {
-                w.rhs[n] = -phase;
-            }
-            let singular = |f| {
-                newton::singular(
-                    model,
-                    t0,
-                    it,
-                    f,
-                    "the steady-state Jacobian",
-                    "a body may be held in no direction but its spin, or the speed may be undetermined",
-                )
+            let it_ctx = Iteration {
+                model,
+                params,
+                reference: &reference,
+                pat: &pat,
+                t0,
+                it,
+                prescribed,
             };
-            w.lu.factor(&w.vals).map_err(singular)?;
-            w.lu.solve_in_place(&mut w.rhs).map_err(singular)?;
-            // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as
-            // a whole. It is taken only when a direction is (nearly) unrestrained at the
-            // guess, e.g. gears resting inside their backlash with no mesh stiffness; the
-            // scaled step closes the gap and the next Jacobian has the mesh back.
-            let largest = max_abs(&w.rhs[..n_dof]);
-            if largest > MAX_STEP {
-                let f = MAX_STEP / largest;
-                w.rhs.iter_mut().for_each(|x| *x *= f);
-            }
-            let mut step = max_abs(&w.rhs[..n_dof]);
-            if step > 1e-8 {
-                let f = backtrack(
-                    model, params, &mut w, state, &reference, &pat, s, prescribed,
-                );
-                if f < 1.0 {
-                    w.rhs.iter_mut().for_each(|x| *x *= f);
-                    step *= f;
-                }
-            }
+            s = it_ctx.newton_system(&mut w, state, s, phase)?;
+            it_ctx.solve(&mut w)?;
+            let step = it_ctx.damped_step(&mut w, state, s);
             if !prescribed {
                 phase += w.vdir.iter().zip(&w.rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
             }
@@ -437,6 +398,108 @@ impl SteadyOptions {
             &w.forces,
             "the steady state may not exist (input torque exceeding what the loads absorb at any speed), or the initial speeds are far from it".into(),
         ))
+    }
+}
+
+/// What one Newton iteration of the steady solve works with.
+struct Iteration<'a> {
+    model: &'a Model,
+    params: &'a Params,
+    /// The initial guess: configuration and speed pattern the speed scale applies to.
+    reference: &'a State,
+    pat: &'a Pattern,
+    t0: f64,
+    it: usize,
+    /// Some speeds are prescribed (the speed scale follows from them, not from a border).
+    prescribed: bool,
+}
+
+impl Iteration<'_> {
+    /// The Newton system at `state` with speed scale `s` and accumulated `phase`, in
+    /// `w.vals` and `w.rhs`; the speed scale (fixed by the prescribed speeds if any, else
+    /// `s`).
+    fn newton_system(
+        &self,
+        w: &mut SteadyWorkspace,
+        state: &mut State,
+        mut s: f64,
+        phase: f64,
+    ) -> Result<f64, SolveError> {
+        let (model, params, reference, pat) = (self.model, self.params, self.reference, self.pat);
+        let (t0, it, prescribed) = (self.t0, self.it, self.prescribed);
+        let n_dof = model.n_dof();
+        let n_mult = model.n_multipliers();
+        let n = n_dof + n_mult;
+        steady_velocity(model, reference, pat, s, state);
+        w.jacobian(model, params, state, it)?;
+        // speed direction in velocity space at this configuration
+        w.trial.clone_from(state);
+        steady_velocity(model, reference, pat, 1.0, &mut w.trial);
+        w.vdir.copy_from_slice(&w.trial.v);
+        if prescribed {
+            s = prescribed_speed(model, params, w, state, t0)?;
+            steady_velocity(model, reference, pat, s, state);
+            w.residual(model, params, state, it)?;
+        } else {
+            border(model, w, pat, it, s)?;
+        }
+        w.rhs[..n_dof].copy_from_slice(&w.forces);
+        for m in 0..n_mult {
+            w.rhs[n_dof + m] = -w.phi[m];
+        }
+        if !prescribed {
+            w.rhs[n] = -phase;
+        }
+        Ok(s)
+    }
+
+    /// Factorise the Newton matrix and solve for the correction in place of `w.rhs`.
+    fn solve(&self, w: &mut SteadyWorkspace) -> Result<(), SolveError> {
+        let singular = |f| {
+            newton::singular(
+                self.model,
+                self.t0,
+                self.it,
+                f,
+                "the steady-state Jacobian",
+                "a body may be held in no direction but its spin, or the speed may be undetermined",
+            )
+        };
+        w.lu.factor(&w.vals).map_err(singular)?;
+        w.lu.solve_in_place(&mut w.rhs).map_err(singular)?;
+        Ok(())
+    }
+
+    /// The correction in `w.rhs` limited and backtracked; its largest configuration part.
+    fn damped_step(&self, w: &mut SteadyWorkspace, state: &State, s: f64) -> f64 {
+        let n_dof = self.model.n_dof();
+        // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as
+        // a whole. It is taken only when a direction is (nearly) unrestrained at the
+        // guess, e.g. gears resting inside their backlash with no mesh stiffness; the
+        // scaled step closes the gap and the next Jacobian has the mesh back.
+        let largest = max_abs(&w.rhs[..n_dof]);
+        if largest > MAX_STEP {
+            let f = MAX_STEP / largest;
+            w.rhs.iter_mut().for_each(|x| *x *= f);
+        }
+        let mut step = max_abs(&w.rhs[..n_dof]);
+        if step > 1e-8 {
+            let f = backtrack(
+                self.model,
+                self.params,
+                w,
+                state,
+                self.reference,
+                self.pat,
+                s,
+                self.prescribed,
+            );
+            if f < 1.0 {
+                w.rhs.iter_mut().for_each(|x| *x *= f);
+                step *= f;
+            }
+        }
+        step
     }
 }
 
