@@ -333,98 +333,127 @@ fn response_gradient(
     let n = lin.n_dof();
     let mut gq = vec![0.0; n];
     let mut gv = vec![0.0; n];
-    let name =
-        match r {
-            Response::Dof { node, dof } => {
-                let i = lin.dof_index(node, *dof)?;
-                gq[i] = 1.0;
-                lin.dof_names()[i].clone()
-            }
-            Response::Displacement {
-                marker,
-                direction,
-                frame,
-            }
-            | Response::Rotation {
-                marker,
-                direction,
-                frame,
-            } => {
-                let (o, lever, rot) = marker_frame(model, lin, marker)?;
-                let mut d = unit(*direction, &format!("response at '{marker}'"))?;
-                if *frame == LoadFrame::Marker {
-                    d = rot * d;
-                }
-                let is_disp = matches!(r, Response::Displacement { .. });
-                // point displacement dx + dtheta x lever: d . dx + dtheta . (lever x d)
-                let m = lever.cross(&d);
-                for i in 0..3 {
-                    if is_disp {
-                        gq[o + i] = d[i];
-                        gq[o + 3 + i] = m[i];
-                    } else {
-                        gq[o + 3 + i] = d[i];
-                    }
-                }
-                format!(
-                    "marker {marker} {} along [{:.4}, {:.4}, {:.4}]",
-                    if is_disp { "displacement" } else { "rotation" },
-                    d.x,
-                    d.y,
-                    d.z
-                )
-            }
-            Response::ElementOutput { element, quantity } => {
-                let id = model
-                    .element_id(element)
-                    .ok_or_else(|| LinearError::Unknown {
-                        kind: "element",
-                        name: element.clone(),
-                        hint: String::new(),
-                    })?;
-                let state = lin.state();
-                let params = lin.params();
-                let names: Vec<String> = model
-                    .element_outputs(params, id, state)
-                    .into_iter()
-                    .map(|o| o.name)
-                    .collect();
-                let k = names.iter().position(|q| q == quantity).ok_or_else(|| {
-                    LinearError::Unknown {
-                        kind: "output",
-                        name: format!("{element}.{quantity}"),
-                        hint: format!(" (available: {})", names.join(", ")),
-                    }
-                })?;
-                let value = |s: &crate::model::State| model.element_outputs(params, id, s)[k].value;
-                let layout = model.layout(id);
-                let mut dq = vec![0.0; n];
-                let mut sp = state.clone();
-                let mut sm = state.clone();
-                for &j in &layout.global[..layout.n_dof] {
-                    let h = opts.position_step;
-                    dq[j] = h;
-                    retract(model, state, &dq, &mut sp);
-                    dq[j] = -h;
-                    retract(model, state, &dq, &mut sm);
-                    dq[j] = 0.0;
-                    gq[j] = (value(&sp) - value(&sm)) / (2.0 * h);
-                    let h = opts.velocity_step;
-                    let mut vp = state.clone();
-                    let mut vm = state.clone();
-                    vp.v[j] += h;
-                    vm.v[j] -= h;
-                    gv[j] = (value(&vp) - value(&vm)) / (2.0 * h);
-                }
-                if gq.iter().chain(&gv).any(|g| !g.is_finite()) {
-                    return Err(LinearError::InvalidInput(format!(
-                        "output {element}.{quantity} is not differentiable at the reference state"
-                    )));
-                }
-                format!("{element} {quantity}")
-            }
-        };
+    let name = match r {
+        Response::Dof { node, dof } => {
+            let i = lin.dof_index(node, *dof)?;
+            gq[i] = 1.0;
+            lin.dof_names()[i].clone()
+        }
+        Response::Displacement {
+            marker,
+            direction,
+            frame,
+        }
+        | Response::Rotation {
+            marker,
+            direction,
+            frame,
+        } => {
+            let is_disp = matches!(r, Response::Displacement { .. });
+            marker_gradient(model, lin, marker, direction, frame, is_disp, &mut gq)?
+        }
+        Response::ElementOutput { element, quantity } => {
+            element_gradient(model, lin, element, quantity, opts, &mut gq, &mut gv)?
+        }
+    };
     Ok((name, gq, gv))
+}
+
+/// The position gradient `gq` of a marker's displacement (`is_disp`) or rotation along
+/// `direction`; the response's name.
+fn marker_gradient(
+    model: &Model,
+    lin: &LinearModel,
+    marker: &str,
+    direction: &[f64; 3],
+    frame: &LoadFrame,
+    is_disp: bool,
+    gq: &mut [f64],
+) -> Result<String, LinearError> {
+    let (o, lever, rot) = marker_frame(model, lin, marker)?;
+    let mut d = unit(*direction, &format!("response at '{marker}'"))?;
+    if *frame == LoadFrame::Marker {
+        d = rot * d;
+    }
+    // point displacement dx + dtheta x lever: d . dx + dtheta . (lever x d)
+    let m = lever.cross(&d);
+    for i in 0..3 {
+        if is_disp {
+            gq[o + i] = d[i];
+            gq[o + 3 + i] = m[i];
+        } else {
+            gq[o + 3 + i] = d[i];
+        }
+    }
+    Ok(format!(
+        "marker {marker} {} along [{:.4}, {:.4}, {:.4}]",
+        if is_disp { "displacement" } else { "rotation" },
+        d.x,
+        d.y,
+        d.z
+    ))
+}
+
+/// The gradients `gq`, `gv` of an element output by central differences on the element's
+/// DOFs; the response's name.
+fn element_gradient(
+    model: &Model,
+    lin: &LinearModel,
+    element: &str,
+    quantity: &str,
+    opts: &FrfOptions,
+    gq: &mut [f64],
+    gv: &mut [f64],
+) -> Result<String, LinearError> {
+    let n = lin.n_dof();
+    let id = model
+        .element_id(element)
+        .ok_or_else(|| LinearError::Unknown {
+            kind: "element",
+            name: element.to_string(),
+            hint: String::new(),
+        })?;
+    let state = lin.state();
+    let params = lin.params();
+    let names: Vec<String> = model
+        .element_outputs(params, id, state)
+        .into_iter()
+        .map(|o| o.name)
+        .collect();
+    let k = names
+        .iter()
+        .position(|q| q == quantity)
+        .ok_or_else(|| LinearError::Unknown {
+            kind: "output",
+            name: format!("{element}.{quantity}"),
+            hint: format!(" (available: {})", names.join(", ")),
+        })?;
+    let value = |s: &crate::model::State| model.element_outputs(params, id, s)[k].value;
+    let layout = model.layout(id);
+    let mut dq = vec![0.0; n];
+    let mut sp = state.clone();
+    let mut sm = state.clone();
+    for &j in &layout.global[..layout.n_dof] {
+        let h = opts.position_step;
+        dq[j] = h;
+        retract(model, state, &dq, &mut sp);
+        dq[j] = -h;
+        retract(model, state, &dq, &mut sm);
+        dq[j] = 0.0;
+        gq[j] = (value(&sp) - value(&sm)) / (2.0 * h);
+        let h = opts.velocity_step;
+        let mut vp = state.clone();
+        let mut vm = state.clone();
+        vp.v[j] += h;
+        vm.v[j] -= h;
+        gv[j] = (value(&vp) - value(&vm)) / (2.0 * h);
+    }
+    if gq.iter().chain(gv.iter()).any(|g| !g.is_finite()) {
+        return Err(LinearError::InvalidInput(format!(
+            "output {element}.{quantity} is not differentiable at the reference state"
+        )));
+    }
+    Ok(format!("{element} {quantity}"))
 }
 
 impl FrfOptions {
