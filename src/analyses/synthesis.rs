@@ -566,6 +566,35 @@ impl Synthesis {
         if let Some(e) = &start.error {
             return Err(SynthesisError::Start(e.clone()));
         }
+        let (evaluations, status) = self.minimize(start);
+        let (history, best) = history(&evaluations);
+        // re-run the full model at the optimum (constraints again, from scratch)
+        let optimum = self.evaluate(&best.design, objective, best.number);
+        let active = optimum
+            .constraints
+            .iter()
+            .filter(|c| c.value < self.opts.active_tolerance)
+            .map(|c| c.name.clone())
+            .collect();
+        let optimal_spec = with_design(&self.spec, &self.layout, &optimum.design)?;
+        Ok(SynthesisResult {
+            scenario: self.spec.name.clone(),
+            objective,
+            hard_loads_n: self.hard.clone(),
+            assembly: self.assembly.clone(),
+            history,
+            evaluations,
+            optimum,
+            active,
+            status,
+            optimal_spec,
+        })
+    }
+
+    /// COBYLA from the evaluated `start` (feasible or not) over the scaled design
+    /// variables: every evaluation in order, and COBYLA's final status.
+    fn minimize(&self, start: Evaluation) -> (Vec<Evaluation>, String) {
+        let objective = self.opts.objective;
         let n_cons = start.constraints.len();
         // the objective scale: the start's value, so the objective is O(1) too
         let f0 = start.objective_hz.max(1e-6);
@@ -643,60 +672,44 @@ impl Synthesis {
         };
         drop(refs);
         drop(cons);
-        let evaluations = log.into_inner();
-        // the best feasible evaluation (the start is feasible or the history starts there)
-        let mut history = vec![HistoryRow {
-            iteration: 0,
-            evaluation: evaluations[0].clone(),
-        }];
-        let mut best: Option<&Evaluation> = evaluations[0].feasible.then_some(&evaluations[0]);
-        // a history row per improvement of at least 0.1 % (COBYLA's last steps shave
-        // micro-hertz off; Table 3 lists the major steps), and the final best
-        let mut shown = best.map_or(f64::INFINITY, |b| b.objective_hz);
-        for e in evaluations.iter().skip(1) {
-            if e.feasible && best.is_none_or(|b| e.objective_hz < b.objective_hz) {
-                best = Some(e);
-                if e.objective_hz < shown * (1.0 - 1e-3) {
-                    shown = e.objective_hz;
-                    history.push(HistoryRow {
-                        iteration: history.len(),
-                        evaluation: e.clone(),
-                    });
-                }
+        (log.into_inner(), status)
+    }
+}
+
+/// The history rows of `evaluations` and the best feasible evaluation (the start is
+/// feasible or the history starts there).
+fn history(evaluations: &[Evaluation]) -> (Vec<HistoryRow>, Evaluation) {
+    let mut history = vec![HistoryRow {
+        iteration: 0,
+        evaluation: evaluations[0].clone(),
+    }];
+    let mut best: Option<&Evaluation> = evaluations[0].feasible.then_some(&evaluations[0]);
+    // a history row per improvement of at least 0.1 % (COBYLA's last steps shave
+    // micro-hertz off; Table 3 lists the major steps), and the final best
+    let mut shown = best.map_or(f64::INFINITY, |b| b.objective_hz);
+    for e in evaluations.iter().skip(1) {
+        if e.feasible && best.is_none_or(|b| e.objective_hz < b.objective_hz) {
+            best = Some(e);
+            if e.objective_hz < shown * (1.0 - 1e-3) {
+                shown = e.objective_hz;
+                history.push(HistoryRow {
+                    iteration: history.len(),
+                    evaluation: e.clone(),
+                });
             }
         }
-        let best = best.unwrap_or(&evaluations[0]).clone();
-        if history
-            .last()
-            .is_some_and(|h| h.evaluation.number != best.number)
-        {
-            history.push(HistoryRow {
-                iteration: history.len(),
-                evaluation: best.clone(),
-            });
-        }
-        // re-run the full model at the optimum (constraints again, from scratch)
-        let optimum = self.evaluate(&best.design, objective, best.number);
-        let active = optimum
-            .constraints
-            .iter()
-            .filter(|c| c.value < self.opts.active_tolerance)
-            .map(|c| c.name.clone())
-            .collect();
-        let optimal_spec = with_design(&self.spec, &self.layout, &optimum.design)?;
-        Ok(SynthesisResult {
-            scenario: self.spec.name.clone(),
-            objective,
-            hard_loads_n: self.hard.clone(),
-            assembly: self.assembly.clone(),
-            history,
-            evaluations,
-            optimum,
-            active,
-            status,
-            optimal_spec,
-        })
     }
+    let best = best.unwrap_or(&evaluations[0]).clone();
+    if history
+        .last()
+        .is_some_and(|h| h.evaluation.number != best.number)
+    {
+        history.push(HistoryRow {
+            iteration: history.len(),
+            evaluation: best.clone(),
+        });
+    }
+    (history, best)
 }
 
 impl SynthesisResult {
