@@ -42,7 +42,7 @@ use crate::analyses::suspension;
 use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError};
 use crate::model::{Model, Params, Role, State};
 use crate::solvers::linearize::{LinearError, LinearizeOptions};
-use crate::solvers::modal::{ModalMethod, ModalOptions};
+use crate::solvers::modal::{ModalMethod, ModalOptions, ModeSet};
 use crate::solvers::steady::SteadyOptions;
 use crate::spec::{ModelSpec, MountDampingSpec, MountSpec};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
@@ -705,15 +705,31 @@ fn full_modes(
         .collect();
     let lever = Vector3::from(assembly.centre_of_mass) - case_pos;
     let phis: Vec<Vector6<f64>> = coupled.iter().map(|c| Vector6::from(c.shape)).collect();
-    // Every elastic mode: its isolator strain share, the assembly's kinetic share and the
-    // MAC of the case's rigid motion with each 6x6 mode.
-    struct Cand {
-        index: usize,
-        iso: f64,
-        ke: f64,
-        rigid: f64,
-        mac: [f64; 6],
-    }
+    let cands = candidates(&set, case, &lever, &phis, &mounts, assembly, mm);
+    pair_modes(&cands, &set, coupled, study, name)
+}
+
+/// A full-model mode as a candidate partner of the 6x6 modes.
+struct Cand {
+    index: usize,
+    iso: f64,
+    ke: f64,
+    rigid: f64,
+    mac: [f64; 6],
+}
+
+/// Every elastic mode: its isolator strain share, the assembly's kinetic share and the
+/// MAC of the case's rigid motion with each 6x6 mode `phis` (the case's first DOF `case`,
+/// the assembly's centre of mass at `lever` from the case).
+fn candidates(
+    set: &ModeSet,
+    case: usize,
+    lever: &Vector3<f64>,
+    phis: &[Vector6<f64>],
+    mounts: &[&str],
+    assembly: &AssemblyInertia,
+    mm: &Matrix6<f64>,
+) -> Vec<Cand> {
     let mut cands = Vec::new();
     for (i, m) in set.modes.iter().enumerate() {
         if m.kind == crate::solvers::modal::ModeKind::Rigid {
@@ -733,7 +749,7 @@ fn full_modes(
             m.shape[case + 4].re,
             m.shape[case + 5].re,
         );
-        let ucm = u + th.cross(&lever);
+        let ucm = u + th.cross(lever);
         let x = Vector6::new(ucm[0], ucm[1], ucm[2], th[0], th[1], th[2]);
         let xx = x.dot(&(mm * x));
         let mac: [f64; 6] = std::array::from_fn(|k| {
@@ -750,6 +766,18 @@ fn full_modes(
             mac,
         });
     }
+    cands
+}
+
+/// The 6x6 modes paired with full-model modes `cands` of `set`, ascending frequency; an
+/// error if fewer than six pairs reach `study.min_mac`.
+fn pair_modes(
+    cands: &[Cand],
+    set: &ModeSet,
+    coupled: &[CoupledMode],
+    study: &SuspensionStudy,
+    name: &str,
+) -> Result<Vec<FullSuspensionMode>, SuspensionFullError> {
     // Pair each 6x6 mode with one full-model mode, best pairs first, by the participation
     // `MAC x rigid share = (phi_k^T M6 x)^2` (both unit modal mass): how much of the 6x6
     // mode's rigid motion the full mode carries. MAC alone would also pick gear modes in
