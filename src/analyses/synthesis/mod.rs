@@ -30,9 +30,12 @@
 //! assert!(r.optimum.feasible);
 //! ```
 
+mod optimize;
+mod table;
+
 use crate::analyses::compare::Quantity;
 use crate::analyses::report::SteadyStateReport;
-use crate::analyses::suspension::{DESIGN_BOUNDS, DESIGN_VARIABLES, SuspensionDesign};
+use crate::analyses::suspension::SuspensionDesign;
 use crate::analyses::suspension_full::{
     AssemblyInertia, MountLayout, SuspensionFullError, SuspensionStudy, assembly_inertia,
     compare_solved, read_layout, suspended_body, with_design,
@@ -41,10 +44,6 @@ use crate::model::{Model, Params, State};
 use crate::solvers::steady::SteadyOptions;
 use crate::spec::{GROUND, JointSpec, ModelSpec};
 use serde::Serialize;
-use std::cell::RefCell;
-
-/// A constraint of COBYLA (feasible where >= 0), boxed so the count can vary.
-type Constraint<'a> = Box<dyn Fn(&[f64], &mut ()) -> f64 + 'a>;
 
 /// Which suspension frequencies the objective takes the highest of.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -316,26 +315,6 @@ fn solve(spec: &ModelSpec) -> Result<(Model, Params, State), SuspensionFullError
     Ok((model, params, state))
 }
 
-/// Scaled variable in `[0, 1]` of design variable `i`.
-fn scale(i: usize, v: f64) -> f64 {
-    let (lo, hi) = DESIGN_BOUNDS[i];
-    if i < 2 {
-        (v.log10() - lo.log10()) / (hi.log10() - lo.log10())
-    } else {
-        (v - lo) / (hi - lo)
-    }
-}
-
-fn unscale(i: usize, u: f64) -> f64 {
-    let (lo, hi) = DESIGN_BOUNDS[i];
-    let u = u.clamp(0.0, 1.0);
-    if i < 2 {
-        10f64.powf(lo.log10() + u * (hi.log10() - lo.log10()))
-    } else {
-        lo + u * (hi - lo)
-    }
-}
-
 impl SynthesisOptions {
     /// Reject options the optimiser cannot work with.
     fn check(&self) -> Result<(), SynthesisError> {
@@ -557,251 +536,5 @@ impl Synthesis {
             feasible,
             error: None,
         })
-    }
-
-    /// Run COBYLA from the scenario's design.
-    pub fn run(&self) -> Result<SynthesisResult, SynthesisError> {
-        let objective = self.opts.objective;
-        let start = self.evaluate(&self.start(), objective, 0);
-        if let Some(e) = &start.error {
-            return Err(SynthesisError::Start(e.clone()));
-        }
-        let (evaluations, status) = self.minimize(start);
-        let (history, best) = history(&evaluations);
-        // re-run the full model at the optimum (constraints again, from scratch)
-        let optimum = self.evaluate(&best.design, objective, best.number);
-        let active = optimum
-            .constraints
-            .iter()
-            .filter(|c| c.value < self.opts.active_tolerance)
-            .map(|c| c.name.clone())
-            .collect();
-        let optimal_spec = with_design(&self.spec, &self.layout, &optimum.design)?;
-        Ok(SynthesisResult {
-            scenario: self.spec.name.clone(),
-            objective,
-            hard_loads_n: self.hard.clone(),
-            assembly: self.assembly.clone(),
-            history,
-            evaluations,
-            optimum,
-            active,
-            status,
-            optimal_spec,
-        })
-    }
-
-    /// COBYLA from the evaluated `start` (feasible or not) over the scaled design
-    /// variables: every evaluation in order, and COBYLA's final status.
-    fn minimize(&self, start: Evaluation) -> (Vec<Evaluation>, String) {
-        let objective = self.opts.objective;
-        let n_cons = start.constraints.len();
-        // the objective scale: the start's value, so the objective is O(1) too
-        let f0 = start.objective_hz.max(1e-6);
-        let log: RefCell<Vec<Evaluation>> = RefCell::new(vec![start.clone()]);
-        let last: RefCell<Option<(Vec<f64>, usize)>> = RefCell::new(None);
-        let design_of =
-            |u: &[f64]| SuspensionDesign::from_array(std::array::from_fn(|i| unscale(i, u[i])));
-        // COBYLA asks for the objective and then each constraint at the same point: one
-        // model evaluation per point, cached.
-        let eval_at = |u: &[f64]| -> usize {
-            if let Some((x, k)) = last.borrow().as_ref()
-                && x.as_slice() == u
-            {
-                return *k;
-            }
-            let n = log.borrow().len();
-            let e = match design_of(u) {
-                Ok(d) => self.evaluate(&d, objective, n),
-                Err(err) => Evaluation {
-                    number: n,
-                    design: self.start(),
-                    frequencies_hz: vec![],
-                    objective_hz: f64::NAN,
-                    constraints: vec![],
-                    feasible: false,
-                    error: Some(err.to_string()),
-                },
-            };
-            log.borrow_mut().push(e);
-            *last.borrow_mut() = Some((u.to_vec(), n));
-            n
-        };
-        let f = |u: &[f64], _: &mut ()| -> f64 {
-            let k = eval_at(u);
-            let v = log.borrow()[k].objective_hz;
-            // a failed evaluation: worse than anything seen, so COBYLA steps back
-            if v.is_finite() { v / f0 } else { 10.0 }
-        };
-        let cons: Vec<Constraint<'_>> = (0..n_cons)
-            .map(|j| {
-                let eval_at = &eval_at;
-                let log = &log;
-                Box::new(move |u: &[f64], _: &mut ()| -> f64 {
-                    let k = eval_at(u);
-                    log.borrow()[k].constraints.get(j).map_or(-1.0, |c| c.value)
-                }) as Constraint<'_>
-            })
-            .collect();
-        let refs: Vec<&dyn cobyla::Func<()>> =
-            cons.iter().map(|c| c as &dyn cobyla::Func<()>).collect();
-        let x0: Vec<f64> = self
-            .start()
-            .to_array()
-            .iter()
-            .enumerate()
-            .map(|(i, v)| scale(i, *v))
-            .collect();
-        let bounds = vec![(0.0, 1.0); 8];
-        let outcome = cobyla::minimize(
-            f,
-            &x0,
-            &bounds,
-            &refs,
-            (),
-            self.opts.max_evaluations,
-            cobyla::RhoBeg::All(self.opts.rho_begin),
-            Some(cobyla::StopTols {
-                ftol_rel: self.opts.ftol_rel,
-                ..cobyla::StopTols::default()
-            }),
-        );
-        let status = match &outcome {
-            Ok((s, _, _)) => format!("{s:?}"),
-            Err((s, _, _)) => format!("{s:?}"),
-        };
-        drop(refs);
-        drop(cons);
-        (log.into_inner(), status)
-    }
-}
-
-/// The history rows of `evaluations` and the best feasible evaluation (the start is
-/// feasible or the history starts there).
-fn history(evaluations: &[Evaluation]) -> (Vec<HistoryRow>, Evaluation) {
-    let mut history = vec![HistoryRow {
-        iteration: 0,
-        evaluation: evaluations[0].clone(),
-    }];
-    let mut best: Option<&Evaluation> = evaluations[0].feasible.then_some(&evaluations[0]);
-    // a history row per improvement of at least 0.1 % (COBYLA's last steps shave
-    // micro-hertz off; Table 3 lists the major steps), and the final best
-    let mut shown = best.map_or(f64::INFINITY, |b| b.objective_hz);
-    for e in evaluations.iter().skip(1) {
-        if e.feasible && best.is_none_or(|b| e.objective_hz < b.objective_hz) {
-            best = Some(e);
-            if e.objective_hz < shown * (1.0 - 1e-3) {
-                shown = e.objective_hz;
-                history.push(HistoryRow {
-                    iteration: history.len(),
-                    evaluation: e.clone(),
-                });
-            }
-        }
-    }
-    let best = best.unwrap_or(&evaluations[0]).clone();
-    if history
-        .last()
-        .is_some_and(|h| h.evaluation.number != best.number)
-    {
-        history.push(HistoryRow {
-            iteration: history.len(),
-            evaluation: best.clone(),
-        });
-    }
-    (history, best)
-}
-
-impl SynthesisResult {
-    /// The Table 3-like history: iteration, variables, the six frequencies and the worst
-    /// constraint; then the optimum's active constraints.
-    pub fn table(&self) -> String {
-        let mut s = format!(
-            "suspension synthesis of '{}' (objective: highest {} suspension frequency; {} evaluations, COBYLA {})\n",
-            self.scenario,
-            match self.objective {
-                Objective::ClosedForm => "closed-form (seed 002 eq. 1)",
-                Objective::Coupled => "coupled 6x6",
-                Objective::Full => "full-model",
-            },
-            self.evaluations.len(),
-            self.status
-        );
-        s += &format!("  {:>4} {:>5}", "iter", "eval");
-        for v in DESIGN_VARIABLES {
-            s += &format!(" {v:>9}");
-        }
-        // one column per constrained load, `R_<label>` (e.g. `R_GB1`), as a ratio to its
-        // hard-mounted value
-        s += "   frequencies (Hz)                            max Hz ";
-        for (label, _) in &self.hard_loads_n {
-            s += &format!(" {:>6}", format!("R_{}", label.replace(' ', "")));
-        }
-        s += " (x hard)  misalign. margin  worst constraint\n";
-        for r in &self.history {
-            let e = &r.evaluation;
-            s += &format!("  {:>4} {:>5}", r.iteration, e.number);
-            for (i, v) in e.design.to_array().iter().enumerate() {
-                if i < 2 {
-                    s += &format!(" {v:>9.3e}");
-                } else {
-                    s += &format!(" {v:>9.4}");
-                }
-            }
-            s += "  ";
-            for f in &e.frequencies_hz {
-                s += &format!(" {f:>6.2}");
-            }
-            s += &format!(" {:>9.3}", e.objective_hz);
-            // the constraint values: load ratios, and the smallest misalignment margin
-            // (1 = no misalignment, 0 = at a limit)
-            let ratio = |label: &str| {
-                let name = format!("{label} load ratio");
-                e.constraints
-                    .iter()
-                    .find(|c| c.name.starts_with(&name))
-                    .map_or(f64::NAN, |c| c.quantity)
-            };
-            let margin = e
-                .constraints
-                .iter()
-                .filter(|c| !c.name.contains("load ratio"))
-                .map(|c| c.value)
-                .fold(f64::INFINITY, f64::min);
-            s += " ";
-            for (label, _) in &self.hard_loads_n {
-                s += &format!(" {:>6.3}", ratio(label));
-            }
-            s += &format!("          {margin:>8.3}");
-            if let Some(w) = e.worst() {
-                s += &format!("          {} {:.3}", w.name, w.value);
-            }
-            s += "\n";
-        }
-        s += "constraints at the optimum (feasible where >= 0; quantity and allowed range):\n";
-        for c in &self.optimum.constraints {
-            s += &format!(
-                "  {:<28} {:>9.4} {:>12.4e} [{:.4e}, {:.4e}]{}\n",
-                c.name,
-                c.value,
-                c.quantity,
-                c.range.0,
-                c.range.1,
-                if self.active.contains(&c.name) {
-                    "  ACTIVE"
-                } else {
-                    ""
-                }
-            );
-        }
-        s += &format!(
-            "active constraints: {}\n",
-            if self.active.is_empty() {
-                "none".to_string()
-            } else {
-                self.active.join(", ")
-            }
-        );
-        s
     }
 }
