@@ -53,6 +53,10 @@ use modes::full_modes;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::Serialize;
 
+// the names of the documentation's links
+#[cfg(doc)]
+use crate::analyses::suspension::SuspensionDesign;
+
 /// Direction labels of the closed-form frequencies, in [`SuspensionDesign::uncoupled_frequencies`]
 /// order.
 pub const DIRECTIONS: [&str; 6] = ["X", "Y", "Z", "RX", "RY", "RZ"];
