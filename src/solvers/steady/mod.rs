@@ -15,15 +15,17 @@
 //! with speed-dependent loads such as the propeller law fixes `s`). Newton uses the same
 //! element Jacobians as the integrator, `J = K + C dv/dq`, started from the initial state.
 
+mod workspace;
+
+use workspace::{Block, SteadyWorkspace};
+
 use super::diagnose::describe_elements_on;
 use super::newton::{self, max_abs};
-use crate::assembly::{JacobianRequest, Workspace, assemble};
+use crate::assembly::assemble;
 use crate::error::SolveError;
-use crate::math::rotation::skew;
-use crate::math::sparse::{SparseLu, SparsePattern};
 use crate::model::nodes::NodeKind;
 use crate::model::retract::{retract, retract_scaled};
-use crate::model::{Coefficients, ElementId, Model, Params, State};
+use crate::model::{Model, Params, State};
 use nalgebra::Vector3;
 
 /// Options of the direct steady-state solver.
@@ -94,231 +96,8 @@ fn steady_velocity(model: &Model, reference: &State, pat: &Pattern, s: f64, stat
     state.a.fill(0.0);
 }
 
-/// Coefficients of the iteration-matrix blocks.
-const fn coeffs(
-    mass: f64,
-    damping: f64,
-    stiffness: f64,
-    multiplier: f64,
-    constraint: f64,
-) -> Coefficients {
-    Coefficients {
-        mass,
-        damping,
-        stiffness,
-        multiplier,
-        constraint,
-    }
-}
-/// `K` and the constraint blocks.
-const STIFFNESS: Coefficients = coeffs(0.0, 0.0, 1.0, 1.0, 1.0);
-/// `C`.
-const DAMPING: Coefficients = coeffs(0.0, 1.0, 0.0, 0.0, 0.0);
-
 /// A correction larger than this (m or rad) is scaled down as a whole (damped Newton).
 const MAX_STEP: f64 = 1.0;
-
-/// The bordered system and every buffer of the iteration, allocated once per solve.
-struct SteadyWorkspace {
-    ws: Workspace,
-    /// Rows of the rheonomic constraints (prescribed speeds); empty: bordered by the speed.
-    tdep_rows: Vec<usize>,
-    /// The model's pattern, bordered by a dense last row and column unless prescribed.
-    bpat: SparsePattern,
-    /// Position in `bpat` of each entry of the model's pattern.
-    map: Vec<usize>,
-    lu: SparseLu,
-    kvals: Vec<f64>,
-    cvals: Vec<f64>,
-    vals: Vec<f64>,
-    forces: Vec<f64>,
-    phi: Vec<f64>,
-    phi_p: Vec<f64>,
-    phi_m: Vec<f64>,
-    rhs: Vec<f64>,
-    /// Speed direction in velocity space at the current configuration.
-    vdir: Vec<f64>,
-    /// Scratch of length `n` (products with the pattern).
-    x: Vec<f64>,
-    y: Vec<f64>,
-    /// Scratch states (a trial configuration, the current one).
-    trial: State,
-    current: State,
-}
-
-impl SteadyWorkspace {
-    fn new(model: &Model, state: &State) -> Self {
-        let n = model.n_unknowns();
-        let tdep_rows: Vec<usize> = model
-            .elements()
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| e.is_time_dependent() && e.n_multipliers() > 0)
-            .flat_map(|(i, _)| {
-                let l = model.layout(ElementId(i));
-                l.mult_offset..l.mult_offset + l.n_mult
-            })
-            .collect();
-        let nb = if tdep_rows.is_empty() { n + 1 } else { n };
-        let base = model.pattern();
-        let mut entries = Vec::with_capacity(base.nnz() + 2 * nb);
-        for c in 0..n {
-            for k in base.col_ptr()[c]..base.col_ptr()[c + 1] {
-                entries.push((base.row_indices()[k], c));
-            }
-        }
-        if tdep_rows.is_empty() {
-            for i in 0..nb {
-                entries.push((i, n));
-                entries.push((n, i));
-            }
-        }
-        let bpat = SparsePattern::from_entries(nb, &entries);
-        let map: Vec<usize> = (0..base.nnz())
-            .map(|k| {
-                let c = base.col_ptr().partition_point(|&p| p <= k) - 1;
-                bpat.index(base.row_indices()[k], c).unwrap_or(0)
-            })
-            .collect();
-        let n_mult = model.n_multipliers();
-        Self {
-            ws: Workspace::new(model),
-            tdep_rows,
-            lu: SparseLu::new(bpat.clone()),
-            vals: vec![0.0; bpat.nnz()],
-            bpat,
-            map,
-            kvals: vec![0.0; base.nnz()],
-            cvals: vec![0.0; base.nnz()],
-            forces: vec![0.0; model.n_dof()],
-            phi: vec![0.0; n_mult],
-            phi_p: vec![0.0; n_mult],
-            phi_m: vec![0.0; n_mult],
-            rhs: vec![0.0; nb],
-            vdir: vec![0.0; model.n_dof()],
-            x: vec![0.0; n],
-            y: vec![0.0; n],
-            trial: state.clone(),
-            current: state.clone(),
-        }
-    }
-
-    fn prescribed(&self) -> bool {
-        !self.tdep_rows.is_empty()
-    }
-
-    /// Forces and residuals only.
-    fn residual(
-        &mut self,
-        model: &Model,
-        params: &Params,
-        state: &State,
-        it: usize,
-    ) -> Result<(), SolveError> {
-        match assemble(
-            model,
-            params,
-            state,
-            &mut self.ws,
-            &mut self.forces,
-            &mut self.phi,
-            None,
-        ) {
-            Some(e) => Err(newton::not_finite(params, state.t, it, e)),
-            None => Ok(()),
-        }
-    }
-
-    /// `J = K + C dv/dq` into `vals` (bordered pattern), with forces and residuals; the spin
-    /// follows the body's tilt, `dw_i/dtheta_i = -(w_i)^`.
-    fn jacobian(
-        &mut self,
-        model: &Model,
-        params: &Params,
-        state: &State,
-        it: usize,
-    ) -> Result<(), SolveError> {
-        let bad = assemble(
-            model,
-            params,
-            state,
-            &mut self.ws,
-            &mut self.forces,
-            &mut self.phi,
-            Some(JacobianRequest {
-                coeffs: STIFFNESS,
-                values: &mut self.kvals,
-            }),
-        );
-        if let Some(e) = bad {
-            return Err(newton::not_finite(params, state.t, it, e));
-        }
-        assemble(
-            model,
-            params,
-            state,
-            &mut self.ws,
-            &mut self.forces,
-            &mut self.phi,
-            Some(JacobianRequest {
-                coeffs: DAMPING,
-                values: &mut self.cvals,
-            }),
-        );
-        self.vals.fill(0.0);
-        for (k, &p) in self.map.iter().enumerate() {
-            self.vals[p] += self.kvals[k];
-        }
-        let base = model.pattern();
-        for node in model.nodes() {
-            if !node.is_rigid() {
-                continue;
-            }
-            let o = node.dof_offset + 3;
-            let w = Vector3::new(state.v[o], state.v[o + 1], state.v[o + 2]);
-            if w.norm() == 0.0 {
-                continue;
-            }
-            let dw = -skew(&w);
-            for c in 0..3 {
-                // column o + c of C*dv/dq = sum_j C[:, o+j] dw[j, c]
-                for j in 0..3 {
-                    let f = dw[(j, c)];
-                    if f == 0.0 {
-                        continue;
-                    }
-                    let col = o + j;
-                    for k in base.col_ptr()[col]..base.col_ptr()[col + 1] {
-                        let r = base.row_indices()[k];
-                        if let Some(p) = self.bpat.index(r, o + c) {
-                            self.vals[p] += self.cvals[k] * f;
-                        }
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// `y = A x` for block values `a` of the model's pattern and `x = (vdir, 0)`.
-    fn times_vdir(&mut self, model: &Model, block: Block) {
-        let n_dof = model.n_dof();
-        self.x[..n_dof].copy_from_slice(&self.vdir);
-        self.x[n_dof..].fill(0.0);
-        self.y.fill(0.0);
-        let a = match block {
-            Block::Stiffness => &self.kvals,
-            Block::Damping => &self.cvals,
-        };
-        model.pattern().mul_add(a, &self.x, &mut self.y);
-    }
-}
-
-#[derive(Clone, Copy)]
-enum Block {
-    Stiffness,
-    Damping,
-}
 
 impl SteadyOptions {
     /// Solve for the steady state of `model` with `params` in place. `state` holds the
@@ -351,57 +130,18 @@ impl SteadyOptions {
         let mut s = 1.0;
         for it in 0..self.max_iterations {
             state.t = t0;
-            steady_velocity(model, &reference, &pat, s, state);
-            w.jacobian(model, params, state, it)?;
-            // speed direction in velocity space at this configuration
-            w.trial.clone_from(state);
-            steady_velocity(model, &reference, &pat, 1.0, &mut w.trial);
-            w.vdir.copy_from_slice(&w.trial.v);
-            if prescribed {
-                s = prescribed_speed(model, params, &mut w, state, t0)?;
-                steady_velocity(model, &reference, &pat, s, state);
-                w.residual(model, params, state, it)?;
-            } else {
-                border(model, &mut w, &pat, it, s)?;
-            }
-            w.rhs[..n_dof].copy_from_slice(&w.forces);
-            for m in 0..n_mult {
-                w.rhs[n_dof + m] = -w.phi[m];
-            }
-            if !prescribed {
-                w.rhs[n] = -phase;
-            }
-            let singular = |f| {
-                newton::singular(
-                    model,
-                    t0,
-                    it,
-                    f,
-                    "the steady-state Jacobian",
-                    "a body may be held in no direction but its spin, or the speed may be undetermined",
-                )
+            let it_ctx = Iteration {
+                model,
+                params,
+                reference: &reference,
+                pat: &pat,
+                t0,
+                it,
+                prescribed,
             };
-            w.lu.factor(&w.vals).map_err(singular)?;
-            w.lu.solve_in_place(&mut w.rhs).map_err(singular)?;
-            // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as
-            // a whole. It is taken only when a direction is (nearly) unrestrained at the
-            // guess, e.g. gears resting inside their backlash with no mesh stiffness; the
-            // scaled step closes the gap and the next Jacobian has the mesh back.
-            let largest = max_abs(&w.rhs[..n_dof]);
-            if largest > MAX_STEP {
-                let f = MAX_STEP / largest;
-                w.rhs.iter_mut().for_each(|x| *x *= f);
-            }
-            let mut step = max_abs(&w.rhs[..n_dof]);
-            if step > 1e-8 {
-                let f = backtrack(
-                    model, params, &mut w, state, &reference, &pat, s, prescribed,
-                );
-                if f < 1.0 {
-                    w.rhs.iter_mut().for_each(|x| *x *= f);
-                    step *= f;
-                }
-            }
+            s = it_ctx.newton_system(&mut w, state, s, phase)?;
+            it_ctx.solve(&mut w)?;
+            let step = it_ctx.damped_step(&mut w, state, s);
             if !prescribed {
                 phase += w.vdir.iter().zip(&w.rhs).map(|(a, b)| a * b).sum::<f64>() / pat.norm;
             }
@@ -437,6 +177,108 @@ impl SteadyOptions {
             &w.forces,
             "the steady state may not exist (input torque exceeding what the loads absorb at any speed), or the initial speeds are far from it".into(),
         ))
+    }
+}
+
+/// What one Newton iteration of the steady solve works with.
+struct Iteration<'a> {
+    model: &'a Model,
+    params: &'a Params,
+    /// The initial guess: configuration and speed pattern the speed scale applies to.
+    reference: &'a State,
+    pat: &'a Pattern,
+    t0: f64,
+    it: usize,
+    /// Some speeds are prescribed (the speed scale follows from them, not from a border).
+    prescribed: bool,
+}
+
+impl Iteration<'_> {
+    /// The Newton system at `state` with speed scale `s` and accumulated `phase`, in
+    /// `w.vals` and `w.rhs`; the speed scale (fixed by the prescribed speeds if any, else
+    /// `s`).
+    fn newton_system(
+        &self,
+        w: &mut SteadyWorkspace,
+        state: &mut State,
+        mut s: f64,
+        phase: f64,
+    ) -> Result<f64, SolveError> {
+        let (model, params, reference, pat) = (self.model, self.params, self.reference, self.pat);
+        let (t0, it, prescribed) = (self.t0, self.it, self.prescribed);
+        let n_dof = model.n_dof();
+        let n_mult = model.n_multipliers();
+        let n = n_dof + n_mult;
+        steady_velocity(model, reference, pat, s, state);
+        w.jacobian(model, params, state, it)?;
+        // speed direction in velocity space at this configuration
+        w.trial.clone_from(state);
+        steady_velocity(model, reference, pat, 1.0, &mut w.trial);
+        w.vdir.copy_from_slice(&w.trial.v);
+        if prescribed {
+            s = prescribed_speed(model, params, w, state, t0)?;
+            steady_velocity(model, reference, pat, s, state);
+            w.residual(model, params, state, it)?;
+        } else {
+            border(model, w, pat, it, s)?;
+        }
+        w.rhs[..n_dof].copy_from_slice(&w.forces);
+        for m in 0..n_mult {
+            w.rhs[n_dof + m] = -w.phi[m];
+        }
+        if !prescribed {
+            w.rhs[n] = -phase;
+        }
+        Ok(s)
+    }
+
+    /// Factorise the Newton matrix and solve for the correction in place of `w.rhs`.
+    fn solve(&self, w: &mut SteadyWorkspace) -> Result<(), SolveError> {
+        let singular = |f| {
+            newton::singular(
+                self.model,
+                self.t0,
+                self.it,
+                f,
+                "the steady-state Jacobian",
+                "a body may be held in no direction but its spin, or the speed may be undetermined",
+            )
+        };
+        w.lu.factor(&w.vals).map_err(singular)?;
+        w.lu.solve_in_place(&mut w.rhs).map_err(singular)?;
+        Ok(())
+    }
+
+    /// The correction in `w.rhs` limited and backtracked; its largest configuration part.
+    fn damped_step(&self, w: &mut SteadyWorkspace, state: &State, s: f64) -> f64 {
+        let n_dof = self.model.n_dof();
+        // Damped Newton: a correction larger than MAX_STEP (m or rad) is scaled down as
+        // a whole. It is taken only when a direction is (nearly) unrestrained at the
+        // guess, e.g. gears resting inside their backlash with no mesh stiffness; the
+        // scaled step closes the gap and the next Jacobian has the mesh back.
+        let largest = max_abs(&w.rhs[..n_dof]);
+        if largest > MAX_STEP {
+            let f = MAX_STEP / largest;
+            w.rhs.iter_mut().for_each(|x| *x *= f);
+        }
+        let mut step = max_abs(&w.rhs[..n_dof]);
+        if step > 1e-8 {
+            let f = backtrack(
+                self.model,
+                self.params,
+                w,
+                state,
+                self.reference,
+                self.pat,
+                s,
+                self.prescribed,
+            );
+            if f < 1.0 {
+                w.rhs.iter_mut().for_each(|x| *x *= f);
+                step *= f;
+            }
+        }
+        step
     }
 }
 

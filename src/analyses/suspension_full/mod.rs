@@ -37,16 +37,25 @@
 //! }
 //! ```
 
+mod layout;
+mod modes;
+
+pub use layout::{MountLayout, read_layout, with_design};
+
 use crate::analyses::roles;
 use crate::analyses::suspension;
-use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionDesign, SuspensionError};
-use crate::model::{Model, Params, Role, State};
-use crate::solvers::linearize::{LinearError, LinearizeOptions};
-use crate::solvers::modal::{ModalMethod, ModalOptions};
+use crate::analyses::suspension::{Isolator, RigidBodyInertia, SuspensionError};
+use crate::model::{Model, Params, State};
+use crate::solvers::linearize::LinearError;
 use crate::solvers::steady::SteadyOptions;
-use crate::spec::{ModelSpec, MountDampingSpec, MountSpec};
+use crate::spec::ModelSpec;
+use modes::full_modes;
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use serde::Serialize;
+
+// the names of the documentation's links
+#[cfg(doc)]
+use crate::analyses::suspension::SuspensionDesign;
 
 /// Direction labels of the closed-form frequencies, in [`SuspensionDesign::uncoupled_frequencies`]
 /// order.
@@ -121,156 +130,6 @@ pub enum SuspensionFullError {
         /// The MAC required.
         min_mac: f64,
     },
-}
-
-/// Which slot of the layout a mount fills: the index into [`SuspensionDesign::isolators`].
-fn slot_of(p: [f64; 3], axis: [f64; 3]) -> Option<usize> {
-    let tol = 1e-9;
-    let along = |i: usize| (axis[i].abs() - 1.0).abs() < tol;
-    if along(2) {
-        // order of `isolators`: x in [x_A, 0, -x_A], y in [y_A, -y_A]
-        let xi = if p[0] > tol {
-            0
-        } else if p[0] < -tol {
-            2
-        } else {
-            1
-        };
-        let yi = if p[1] > 0.0 { 0 } else { 1 };
-        Some(xi * 2 + yi)
-    } else if along(0) {
-        Some(if p[1] > 0.0 { 6 } else { 7 })
-    } else {
-        None
-    }
-}
-
-/// The design and the mount names of the case's eight isolators, in
-/// [`SuspensionDesign::isolators`] order.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct MountLayout {
-    /// The suspended body.
-    pub body: String,
-    /// The design the mounts describe.
-    pub design: SuspensionDesign,
-    /// Mount names by slot.
-    pub names: [String; 8],
-    /// Damping time `D / K` of the mounts (s).
-    pub damping_time: f64,
-}
-
-/// Read the eight isolators of `body` in `spec` as a [`SuspensionDesign`]; errors name the
-/// mount that does not fit the layout (positions to 1e-6 m, stiffnesses to 1e-9 relative).
-pub fn read_layout(spec: &ModelSpec, body: &str) -> Result<MountLayout, SuspensionFullError> {
-    let b = spec
-        .bodies
-        .iter()
-        .find(|b| b.name == body)
-        .ok_or_else(|| SuspensionFullError::NoBody(body.into()))?;
-    let bad = |mount: &str, why: String| SuspensionFullError::Layout {
-        body: body.into(),
-        mount: mount.into(),
-        why,
-    };
-    if b.pose.rpy.iter().any(|a| *a != 0.0) {
-        return Err(bad(
-            "*",
-            "the body's link frame must be aligned with the global axes".into(),
-        ));
-    }
-    let mounts: Vec<&MountSpec> = spec.mounts.iter().filter(|m| m.body == body).collect();
-    if mounts.len() != 8 {
-        return Err(bad(
-            "*",
-            format!("{} mounts found, the layout has 8", mounts.len()),
-        ));
-    }
-    let mut slots: [Option<&MountSpec>; 8] = [None; 8];
-    for m in &mounts {
-        let s = slot_of(m.position, m.axis)
-            .ok_or_else(|| bad(&m.name, format!("axis {:?} is neither z nor x", m.axis)))?;
-        if let Some(o) = slots[s] {
-            return Err(bad(
-                &m.name,
-                format!("takes the same place in the layout as '{}'", o.name),
-            ));
-        }
-        slots[s] = Some(m);
-    }
-    let m: Vec<&MountSpec> = slots
-        .iter()
-        .map(|s| s.expect("8 distinct slots of 8"))
-        .collect();
-    let design = SuspensionDesign {
-        k_a: m[0].axial_stiffness,
-        k_r: m[0].radial_stiffness,
-        x_a: m[0].position[0],
-        y_a: m[0].position[1],
-        z_a: m[0].position[2],
-        x_b: m[6].position[0],
-        y_b: m[6].position[1],
-        z_b: m[6].position[2],
-    };
-    let damping_time = match &m[0].damping {
-        MountDampingSpec::Time(t) => *t,
-        // coefficients: the equivalent damping time of the axial direction (the 6x6
-        // damping is then exact for the axial and approximate for the radial direction)
-        MountDampingSpec::Coefficients { axial, .. } if design.k_a > 0.0 => axial / design.k_a,
-        MountDampingSpec::Coefficients { .. } => 0.0,
-    };
-    let want = design.isolators(damping_time)?;
-    for (mm, iso) in m.iter().zip(&want) {
-        let dp = (Vector3::from(mm.position) - Vector3::from(iso.position)).norm();
-        if dp > 1e-6 {
-            return Err(bad(
-                &mm.name,
-                format!(
-                    "position {:?} does not match the layout's {:?}",
-                    mm.position, iso.position
-                ),
-            ));
-        }
-        let rel = |a: f64, b: f64| (a - b).abs() > 1e-9 * b.abs().max(1.0);
-        if rel(mm.axial_stiffness, design.k_a) || rel(mm.radial_stiffness, design.k_r) {
-            return Err(bad(
-                &mm.name,
-                "all isolators must share one K_a and one K_r".into(),
-            ));
-        }
-    }
-    Ok(MountLayout {
-        body: body.into(),
-        design,
-        names: std::array::from_fn(|i| m[i].name.clone()),
-        damping_time,
-    })
-}
-
-/// A copy of `spec` with the mounts of `layout` moved and re-stiffened to design `d`
-/// (names, damping law and chocking kept): the resilient model of a candidate design.
-pub fn with_design(
-    spec: &ModelSpec,
-    layout: &MountLayout,
-    d: &SuspensionDesign,
-) -> Result<ModelSpec, SuspensionFullError> {
-    let isos = d.isolators(layout.damping_time)?;
-    let mut s = spec.clone();
-    for (name, iso) in layout.names.iter().zip(&isos) {
-        let m = s
-            .mounts
-            .iter_mut()
-            .find(|m| &m.name == name)
-            .ok_or_else(|| SuspensionFullError::Layout {
-                body: layout.body.clone(),
-                mount: name.clone(),
-                why: "not in the scenario".into(),
-            })?;
-        m.position = iso.position;
-        m.axis = iso.axis;
-        m.axial_stiffness = iso.k_axial;
-        m.radial_stiffness = iso.k_radial;
-    }
-    Ok(s)
 }
 
 /// Mass properties of the suspended assembly (global axes).
@@ -661,135 +520,4 @@ pub fn compare_solved(
         coupled,
         full,
     })
-}
-
-#[allow(clippy::too_many_arguments)]
-fn full_modes(
-    model: &Model,
-    params: &Params,
-    state: &State,
-    body: &str,
-    assembly: &AssemblyInertia,
-    coupled: &[CoupledMode],
-    mm: &Matrix6<f64>,
-    study: &SuspensionStudy,
-    name: &str,
-) -> Result<Vec<FullSuspensionMode>, SuspensionFullError> {
-    let lin_err = |e: LinearError| SuspensionFullError::Linear {
-        scenario: name.into(),
-        source: e,
-    };
-    let lin = LinearizeOptions::default()
-        .linearize(model, params, state)
-        .map_err(lin_err)?;
-    // Undamped modes: the paper's frequencies are undamped natural frequencies, and the
-    // isolator damping (1e-3 s) shifts them by under 0.1 % (zeta ~ pi f 1e-3).
-    let set = ModalOptions {
-        method: ModalMethod::Undamped,
-        // suspension modes sit below 10 x the highest 6x6 mode (the line stiffens the
-        // case tilts severalfold); energies are needed to find them
-        max_frequency_hz: Some(10.0 * coupled.iter().map(|c| c.frequency_hz).fold(1.0, f64::max)),
-        ..ModalOptions::default()
-    }
-    .modes(&lin)
-    .map_err(lin_err)?;
-    let case = lin.dof_index(body, 0).map_err(lin_err)?;
-    let case_pos = state.rigid[model.nodes()[model
-        .node_id(body)
-        .ok_or_else(|| SuspensionFullError::NoBody(body.into()))?
-        .index()]
-    .config_offset]
-        .position;
-    let mounts: Vec<&str> = roles::elements_with(model, Role::Mount)
-        .map(|(_, e)| e.name())
-        .collect();
-    let lever = Vector3::from(assembly.centre_of_mass) - case_pos;
-    let phis: Vec<Vector6<f64>> = coupled.iter().map(|c| Vector6::from(c.shape)).collect();
-    // Every elastic mode: its isolator strain share, the assembly's kinetic share and the
-    // MAC of the case's rigid motion with each 6x6 mode.
-    struct Cand {
-        index: usize,
-        iso: f64,
-        ke: f64,
-        rigid: f64,
-        mac: [f64; 6],
-    }
-    let mut cands = Vec::new();
-    for (i, m) in set.modes.iter().enumerate() {
-        if m.kind == crate::solvers::modal::ModeKind::Rigid {
-            continue;
-        }
-        let iso: f64 = m
-            .strain_energy
-            .iter()
-            .filter(|e| mounts.contains(&e.name.as_str()))
-            .map(|e| e.fraction)
-            .sum();
-        let ke: f64 = assembly.bodies.iter().map(|b| m.kinetic_fraction(b)).sum();
-        // the case's motion (real part of the undamped shape), moved to the assembly CM
-        let u = Vector3::new(m.shape[case].re, m.shape[case + 1].re, m.shape[case + 2].re);
-        let th = Vector3::new(
-            m.shape[case + 3].re,
-            m.shape[case + 4].re,
-            m.shape[case + 5].re,
-        );
-        let ucm = u + th.cross(&lever);
-        let x = Vector6::new(ucm[0], ucm[1], ucm[2], th[0], th[1], th[2]);
-        let xx = x.dot(&(mm * x));
-        let mac: [f64; 6] = std::array::from_fn(|k| {
-            let p = &phis[k];
-            let a = p.dot(&(mm * x));
-            let v = a * a / (p.dot(&(mm * p)) * xx);
-            if v.is_finite() { v } else { 0.0 }
-        });
-        cands.push(Cand {
-            index: i,
-            iso,
-            ke,
-            rigid: xx,
-            mac,
-        });
-    }
-    // Pair each 6x6 mode with one full-model mode, best pairs first, by the participation
-    // `MAC x rigid share = (phi_k^T M6 x)^2` (both unit modal mass): how much of the 6x6
-    // mode's rigid motion the full mode carries. MAC alone would also pick gear modes in
-    // which the case barely moves (its tiny motion can still be parallel to a 6x6 mode). Where the line stiffens a direction (the case
-    // tilts carry the bull gear and so the shaft line), the paired mode moves up and
-    // keeps little strain energy in the isolators: reported, not hidden.
-    let mut pairs: Vec<(f64, usize, usize)> = cands
-        .iter()
-        .enumerate()
-        .flat_map(|(c, x)| (0..6).map(move |k| (x.mac[k] * x.rigid, c, k)))
-        .collect();
-    pairs.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let (mut used_c, mut used_k) = (vec![false; cands.len()], [false; 6]);
-    let mut out = Vec::new();
-    for (score, c, k) in pairs {
-        if used_c[c] || used_k[k] || cands[c].mac[k] < study.min_mac {
-            continue;
-        }
-        let _ = score;
-        used_c[c] = true;
-        used_k[k] = true;
-        let x = &cands[c];
-        out.push(FullSuspensionMode {
-            frequency_hz: set.modes[x.index].natural_frequency_hz,
-            isolator_energy: x.iso,
-            assembly_kinetic_energy: x.ke,
-            coupled_index: k,
-            mac: x.mac[k],
-            rigid_share: x.rigid,
-            direction: coupled[k].direction,
-            mode_index: x.index,
-        });
-    }
-    if out.len() < 6 {
-        return Err(SuspensionFullError::TooFewModes {
-            scenario: name.into(),
-            found: out.len(),
-            min_mac: study.min_mac,
-        });
-    }
-    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    Ok(out)
 }
