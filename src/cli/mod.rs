@@ -169,6 +169,10 @@ fn overview() -> String {
 /// Parse the arguments and run; exit code 0 on success, 1 on a failed command, 2 on a
 /// usage error.
 pub fn main() -> ExitCode {
+    // The parallel work is ours (Campbell speeds, shooting columns, study points, on rayon);
+    // faer's own threads inside dense products of a few hundred rows cost more than they
+    // save and oversubscribe the cores (steady resilient: 105 ms CPU with them, 57 without).
+    faer::set_global_parallelism(faer::Par::Seq);
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -218,9 +218,11 @@ pub fn reduce(
 
     let nr = nb + nm + nc;
     let mut psi = part.basis(n, &phi_c, &phi_n, &corr);
+    // Psi is sparse (a fixed-interface mode lives on one span, a constraint mode on the spans
+    // next to its node): the projections Psi^T A Psi run over its nonzero entries only.
+    let columns = BasisColumns::of(&psi);
     let project = |a: &sparse::Sparse, sign: f64| -> Mat<f64> {
-        let ap = sparse::spmm(a.as_ref(), psi.as_ref());
-        let r = psi.transpose() * &ap;
+        let r = columns.project(a);
         Mat::from_fn(nr, nr, |i, j| 0.5 * (r[(i, j)] + sign * r[(j, i)]))
     };
     let mut mass = project(system.m(), 1.0);
@@ -230,17 +232,28 @@ pub fn reduce(
         None => Mat::zeros(nr, nr),
     };
     let fg = system.gravity_load();
-    let mut gravity_load: Vec<f64> = (0..nr)
-        .map(|c| (0..n).map(|r| psi[(r, c)] * fg[r]).sum())
+    let mut gravity_load: Vec<f64> = columns
+        .cols
+        .iter()
+        .map(|(rows, vals)| rows.iter().zip(vals).map(|(&r, &v)| v * fg[r]).sum())
         .collect();
     let mut damping = reduced_damping(options.damping, &mass, &stiffness, nb)?;
     let mut basis = Basis::CraigBampton;
     if options.orthonormalize {
-        let (_, x) = eigen::dense_generalized(stiffness.as_ref(), mass.as_ref())?;
-        let tr = |a: &Mat<f64>, sign: f64| {
-            let r = x.transpose() * a * &x;
+        let tr_by = |x: &Mat<f64>, a: &Mat<f64>, sign: f64| {
+            let r = x.transpose() * a * x;
             Mat::from_fn(nr, nr, |i, j| 0.5 * (r[(i, j)] + sign * r[(j, i)]))
         };
+        // The modes of the reduced pencil carry an error of about eps ||K|| ||x||^2, and
+        // ||x||^2 ~ 1 / (smallest mass) is large with light rotational coordinates; a second
+        // solve on the nearly diagonal pencil they give takes it back to round-off.
+        let (_, x1) = eigen::dense_generalized(stiffness.as_ref(), mass.as_ref())?;
+        let (_, x2) = eigen::dense_generalized(
+            tr_by(&x1, &stiffness, 1.0).as_ref(),
+            tr_by(&x1, &mass, 1.0).as_ref(),
+        )?;
+        let x = &x1 * &x2;
+        let tr = |a: &Mat<f64>, sign: f64| tr_by(&x, a, sign);
         mass = tr(&mass, 1.0);
         stiffness = tr(&stiffness, 1.0);
         gyroscopic = tr(&gyroscopic, -1.0);
@@ -475,6 +488,70 @@ impl Partition {
     }
 }
 
+/// The nonzero entries of each column of a basis (rows ascending), for products that skip
+/// its zeros.
+struct BasisColumns {
+    cols: Vec<(Vec<usize>, Vec<f64>)>,
+}
+
+impl BasisColumns {
+    fn of(psi: &Mat<f64>) -> Self {
+        let cols = (0..psi.ncols())
+            .map(|c| {
+                let col = psi.col(c);
+                (0..psi.nrows())
+                    .filter(|&r| col[r] != 0.0)
+                    .map(|r| (r, col[r]))
+                    .unzip()
+            })
+            .collect();
+        Self { cols }
+    }
+
+    /// `Psi^T A Psi` (not symmetrised) for a sparse `A`: each `A psi_j` is gathered into one
+    /// dense work vector, then dotted with the columns whose rows reach the rows it touches.
+    fn project(&self, a: &sparse::Sparse) -> Mat<f64> {
+        let (n, nr) = (a.nrows(), self.cols.len());
+        let span = |rows: &[usize]| match (rows.first(), rows.last()) {
+            (Some(&lo), Some(&hi)) => (lo, hi),
+            _ => (usize::MAX, 0),
+        };
+        let spans: Vec<(usize, usize)> = self.cols.iter().map(|(r, _)| span(r)).collect();
+        let mut y = vec![0.0; n];
+        let mut touched: Vec<usize> = Vec::new();
+        let mut seen = vec![false; n];
+        let mut out = Mat::<f64>::zeros(nr, nr);
+        for (j, (rows, vals)) in self.cols.iter().enumerate() {
+            for (&r, &v) in rows.iter().zip(vals) {
+                let (ri, av) = sparse::col(a.as_ref(), r);
+                for (&i, &x) in ri.iter().zip(av) {
+                    if !seen[i] {
+                        seen[i] = true;
+                        touched.push(i);
+                    }
+                    y[i] += x * v;
+                }
+            }
+            let (lo, hi) = match (touched.iter().min(), touched.iter().max()) {
+                (Some(&lo), Some(&hi)) => (lo, hi),
+                _ => continue,
+            };
+            for (i, (ri, vi)) in self.cols.iter().enumerate() {
+                if spans[i].0 > hi || spans[i].1 < lo {
+                    continue;
+                }
+                out[(i, j)] = ri.iter().zip(vi).map(|(&r, &v)| v * y[r]).sum();
+            }
+            for &i in &touched {
+                y[i] = 0.0;
+                seen[i] = false;
+            }
+            touched.clear();
+        }
+        out
+    }
+}
+
 /// The reduced damping matrix: none, modal on the coordinates beyond the `nb` boundary
 /// ones (with their Rayleigh-quotient frequency), or Rayleigh.
 fn reduced_damping(
@@ -511,4 +588,42 @@ fn reduced_damping(
             })
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    /// The projection over the basis's nonzeros equals the dense product Psi^T (A Psi) to
+    /// round-off (the sums run in another order: 1e-14 of the largest entry is fair).
+    #[test]
+    fn sparse_projection_equals_the_dense_product() {
+        let n = 9;
+        let mut t = Vec::new();
+        for i in 0..n {
+            t.push(Triplet::new(i, i, 4.0 + i as f64));
+            if i + 1 < n {
+                t.push(Triplet::new(i, i + 1, -1.0 - 0.1 * i as f64));
+                t.push(Triplet::new(i + 1, i, -1.0 - 0.1 * i as f64));
+            }
+        }
+        let a = sparse::Sparse::try_new_from_triplets(n, n, &t).unwrap();
+        // columns living on parts of the rows, one empty, one full
+        let psi = Mat::from_fn(n, 4, |r, c| match c {
+            0 if r < 3 => 1.0 + r as f64,
+            1 if (4..7).contains(&r) => (r as f64).sin(),
+            2 => 0.0,
+            3 => 0.5 - r as f64 * 0.05,
+            _ => 0.0,
+        });
+        let dense = psi.transpose() * sparse::to_dense(a.as_ref()) * &psi;
+        let got = BasisColumns::of(&psi).project(&a);
+        let scale = dense.norm_max();
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((got[(i, j)] - dense[(i, j)]).abs() <= 1e-14 * scale);
+            }
+        }
+    }
 }

@@ -17,7 +17,7 @@
 //! [`crate::fe::eigen`].
 
 use super::lanczos;
-use super::sparse::{self, Ldlt, SparseError};
+use super::sparse::{self, Ldlt, Sparse, SparseError};
 use faer::sparse::SparseColMatRef;
 use faer::{Mat, MatRef, Side};
 
@@ -199,11 +199,35 @@ pub(crate) fn lowest_split(
     let mut pairs: Vec<(f64, usize, usize)> = Vec::new(); // (lambda, component, column)
     let mut vecs: Vec<Mat<f64>> = Vec::with_capacity(comps.len());
     let mut wanted = 0usize;
+    // components already solved, by their (K, M): equal spans of a line give bitwise equal
+    // matrices, and their eigenpairs are then computed once
+    let mut solved: Vec<(Sparse, Sparse, usize)> = Vec::new();
+    let mut map = vec![usize::MAX; n];
     for (ci, comp) in comps.iter().enumerate() {
-        let map = sparse::index_map(n, comp);
+        for (local, &g) in comp.iter().enumerate() {
+            map[g] = local;
+        }
         let kc = sparse::submatrix(k, &map, comp.len(), comp)?;
         let mc = sparse::submatrix(m, &map, comp.len(), comp)?;
+        for &g in comp {
+            map[g] = usize::MAX;
+        }
         let nc = comp.len();
+        if let Some(&(_, _, first)) = solved
+            .iter()
+            .find(|(ks, ms, _)| same_matrix(ks, &kc) && same_matrix(ms, &mc))
+        {
+            let (lam, x) = (pairs_of(&pairs, first), vecs[first].clone());
+            match want {
+                Want::Count(c) => wanted = wanted.max(c.min(n)),
+                Want::Below(t) => wanted += lam.iter().filter(|&&v| v < t).count(),
+            }
+            for (j, &l) in lam.iter().enumerate() {
+                pairs.push((l, ci, j));
+            }
+            vecs.push(x);
+            continue;
+        }
         let (lam, x) = if options.dense(nc) {
             let (l, x) = dense_generalized(
                 sparse::to_dense(kc.as_ref()).as_ref(),
@@ -237,6 +261,7 @@ pub(crate) fn lowest_split(
             pairs.push((l, ci, j));
         }
         vecs.push(x);
+        solved.push((kc, mc, ci));
     }
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     let total = match want {
@@ -252,6 +277,30 @@ pub(crate) fn lowest_split(
         }
     }
     Ok((lam, x, wanted.min(total)))
+}
+
+/// The eigenvalues of component `ci`, in its own order, from the merged list.
+fn pairs_of(pairs: &[(f64, usize, usize)], ci: usize) -> Vec<f64> {
+    let mut own: Vec<(usize, f64)> = pairs
+        .iter()
+        .filter(|p| p.1 == ci)
+        .map(|p| (p.2, p.0))
+        .collect();
+    own.sort_by_key(|p| p.0);
+    own.into_iter().map(|p| p.1).collect()
+}
+
+/// Same shape, same pattern and bitwise the same values.
+fn same_matrix(a: &Sparse, b: &Sparse) -> bool {
+    let (a, b) = (a.as_ref(), b.as_ref());
+    a.nrows() == b.nrows()
+        && a.ncols() == b.ncols()
+        && a.symbolic().col_ptr() == b.symbolic().col_ptr()
+        && a.symbolic().row_idx() == b.symbolic().row_idx()
+        && a.val()
+            .iter()
+            .zip(b.val())
+            .all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// Dense generalized symmetric eigenproblem K x = lambda M x (all pairs, ascending,
@@ -351,5 +400,61 @@ fn reorthonormalize(
             lam[c] = xn.col(c).transpose() * kx.col(c);
         }
         x.subcols_mut(0, finite).copy_from(&xn);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    /// Three decoupled chains, the first and the third equal: the split solve (the third
+    /// taken from the first) gives the spectrum of the whole pencil solved densely, with the
+    /// repeated pairs twice; tolerance 1e-12 relative (two dense solves of the same
+    /// eigenvalues in different orders of operations).
+    #[test]
+    fn equal_components_are_solved_once_and_counted_twice() {
+        let blocks = [(5usize, 1.0f64), (4, 2.5), (5, 1.0)];
+        let n: usize = blocks.iter().map(|b| b.0).sum();
+        let (mut tk, mut tm) = (Vec::new(), Vec::new());
+        let mut o = 0;
+        for &(len, k) in &blocks {
+            for i in 0..len {
+                tk.push(Triplet::new(o + i, o + i, 2.0 * k));
+                tm.push(Triplet::new(o + i, o + i, 1.0 + 0.1 * i as f64));
+                if i + 1 < len {
+                    tk.push(Triplet::new(o + i, o + i + 1, -k));
+                    tk.push(Triplet::new(o + i + 1, o + i, -k));
+                }
+            }
+            o += len;
+        }
+        let k = Sparse::try_new_from_triplets(n, n, &tk).unwrap();
+        let m = Sparse::try_new_from_triplets(n, n, &tm).unwrap();
+        let (all, _) = dense_generalized(
+            sparse::to_dense(k.as_ref()).as_ref(),
+            sparse::to_dense(m.as_ref()).as_ref(),
+        )
+        .unwrap();
+        let (lam, x, wanted) = lowest_split(
+            k.as_ref(),
+            m.as_ref(),
+            Want::Count(n),
+            0,
+            &EigenOptions::default(),
+        )
+        .unwrap();
+        assert_eq!((lam.len(), wanted), (n, n));
+        for (a, b) in lam.iter().zip(&all) {
+            assert!((a - b).abs() <= 1e-12 * b.abs(), "{a} vs {b}");
+        }
+        // every vector is M-normalised and satisfies K x = lambda M x
+        let (kd, md) = (sparse::to_dense(k.as_ref()), sparse::to_dense(m.as_ref()));
+        for c in 0..n {
+            let xc = x.col(c);
+            let r = &kd * xc - (&md * xc) * lam[c];
+            assert!(r.norm_max() <= 1e-12 * lam[c].abs().max(1.0));
+            assert!(((xc.transpose() * (&md * xc)) - 1.0).abs() <= 1e-12);
+        }
     }
 }

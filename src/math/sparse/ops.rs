@@ -13,24 +13,59 @@ pub(crate) fn col(a: SparseColMatRef<'_, usize, f64>, j: usize) -> (&[usize], &[
 }
 
 /// max |a_ij - sign a_ji| / max |a| (sign = +1: symmetry, -1: skew-symmetry).
+///
+/// Row j of A (its row-major copy) is merged with column j of A (its column-major copy,
+/// which sorts and sums any duplicated entries): both have sorted, distinct indices, so one
+/// pass per j visits every pair (i, j) and (j, i) without a map.
 pub(crate) fn asymmetry(a: SparseColMatRef<'_, usize, f64>, sign: f64) -> f64 {
-    use std::collections::HashMap;
-    let mut map: HashMap<(usize, usize), f64> = HashMap::new();
-    let mut amax: f64 = 0.0;
-    for j in 0..a.ncols() {
-        let (ri, v) = col(a, j);
-        for (&i, &x) in ri.iter().zip(v) {
-            *map.entry((i, j)).or_insert(0.0) += x;
-            amax = amax.max(x.abs());
-        }
-    }
+    let amax = a.val().iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if amax == 0.0 {
         return 0.0;
     }
+    let n = a.nrows().min(a.ncols());
+    let Ok(rows) = a.to_row_major() else {
+        return f64::INFINITY; // no memory for the copy: report "not symmetric"
+    };
+    let Ok(cols) = rows.as_ref().to_col_major() else {
+        return f64::INFINITY;
+    };
     let mut worst: f64 = 0.0;
-    for (&(i, j), &x) in &map {
-        let y = map.get(&(j, i)).copied().unwrap_or(0.0);
-        worst = worst.max((x - sign * y).abs());
+    for j in 0..n {
+        let (ra, va) = col(cols.as_ref(), j);
+        let (rt, vt) = (rows.col_idx_of_row_raw(j), rows.val_of_row(j));
+        let (mut p, mut q) = (0, 0);
+        while p < ra.len() || q < rt.len() {
+            let (x, y) = match (ra.get(p), rt.get(q)) {
+                (Some(&i), Some(&k)) if i == k => {
+                    p += 1;
+                    q += 1;
+                    (va[p - 1], vt[q - 1])
+                }
+                (Some(&i), Some(&k)) if i < k => {
+                    p += 1;
+                    (va[p - 1], 0.0)
+                }
+                (Some(_), None) => {
+                    p += 1;
+                    (va[p - 1], 0.0)
+                }
+                _ => {
+                    q += 1;
+                    (0.0, vt[q - 1])
+                }
+            };
+            worst = worst.max((x - sign * y).abs());
+        }
+    }
+    // entries beyond the square part have no transposed partner
+    for j in n..a.ncols() {
+        worst = col(cols.as_ref(), j)
+            .1
+            .iter()
+            .fold(worst, |w, x| w.max(x.abs()));
+    }
+    for i in n..a.nrows() {
+        worst = rows.val_of_row(i).iter().fold(worst, |w, x| w.max(x.abs()));
     }
     worst / amax
 }
@@ -193,4 +228,50 @@ pub(crate) fn components(
         out[label[r]].push(i);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn from(n: usize, m: usize, entries: &[(usize, usize, f64)]) -> Sparse {
+        let t: Vec<Triplet<usize, usize, f64>> = entries
+            .iter()
+            .map(|&(i, j, v)| Triplet::new(i, j, v))
+            .collect();
+        Sparse::try_new_from_triplets(n, m, &t).unwrap()
+    }
+
+    /// The merge over sorted rows and columns equals the definition, max |a_ij - s a_ji|
+    /// over all pairs divided by max |a|, computed here entry by entry on a dense copy.
+    #[test]
+    fn asymmetry_equals_the_dense_definition() {
+        let a = from(
+            4,
+            4,
+            &[
+                (0, 0, 2.0),
+                (1, 0, 1.0),
+                (0, 1, 1.0 + 1e-9),
+                (3, 1, -0.5),
+                (2, 2, 4.0),
+                (1, 3, 0.25),
+                (3, 3, 1.0),
+            ],
+        );
+        let d = to_dense(a.as_ref());
+        for sign in [1.0, -1.0] {
+            let mut worst: f64 = 0.0;
+            for i in 0..4 {
+                for j in 0..4 {
+                    worst = worst.max((d[(i, j)] - sign * d[(j, i)]).abs());
+                }
+            }
+            assert_eq!(asymmetry(a.as_ref(), sign), worst / 4.0);
+        }
+        let sym = from(3, 3, &[(0, 0, 1.0), (2, 0, 3.0), (0, 2, 3.0), (1, 1, 2.0)]);
+        assert_eq!(asymmetry(sym.as_ref(), 1.0), 0.0);
+        let rect = from(2, 3, &[(0, 0, 1.0), (1, 2, 2.0)]);
+        assert_eq!(asymmetry(rect.as_ref(), 1.0), 1.0);
+    }
 }
