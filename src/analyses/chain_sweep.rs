@@ -312,9 +312,9 @@ fn chain_for(
 }
 
 /// Free vibration of `c` up to a band holding at least `n` natural frequencies (widened
-/// 4x at a time from 100 Hz to 1 MHz).
-// the same search as the `tmm` command's, so the two report the same frequencies
-fn first_modes(c: &SpecChain, n: usize) -> Result<FreeVibration, ChainSweepError> {
+/// 4x at a time from 100 Hz to 1 MHz), with mode shapes: the one search of the `tmm`
+/// command and the sweeps, so that both report the same frequencies.
+pub fn first_modes(c: &SpecChain, n: usize) -> Result<FreeVibration, ChainSweepError> {
     let mut f_max = 100.0;
     loop {
         let mut o = FreeVibrationOptions::up_to(f_max);

@@ -351,7 +351,7 @@ pub struct CouplingLimits {
     pub within: (Option<bool>, Option<bool>),
 }
 
-/// Every coupling in both reports against the limits of `spec_a` (seed 002 Table 2).
+/// Every coupling in both reports against the limits of `spec_a` (the reduction-gear paper, Table 2).
 pub fn coupling_limits(
     spec_a: &ModelSpec,
     a: &SteadyStateReport,

@@ -86,7 +86,7 @@ impl Misalignment {
 }
 
 /// The allowed range `(min, max)` of each misalignment component, in the order of
-/// [`Misalignment::values`] (seed 002 Table 2: the axial one is one-sided, the others
+/// [`Misalignment::values`] (the reduction-gear paper, Table 2: the axial one is one-sided, the others
 /// symmetric).
 pub fn allowed_ranges(l: &MisalignmentLimits) -> [(f64, f64); 5] {
     [

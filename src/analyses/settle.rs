@@ -1,5 +1,5 @@
 //! A scenario's time integration with its analysis settings: to the end time, or, with
-//! settle settings, until settled and averaged (seed 002 section 5: the paper settles 1 s
+//! settle settings, until settled and averaged (the reduction-gear paper, section 5: the paper settles 1 s
 //! and averages the next 2 s), with the steady-state report averaged over the averaging
 //! window. The run itself is [`crate::solvers::settle::run_monitored`]; this adds what a
 //! scenario asks for: its output channels, the start at rest, and the sampled reports.

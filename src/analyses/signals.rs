@@ -3,7 +3,7 @@
 //! frequency amplitude (FFA), single-sided amplitude spectra (rustfft), spectral peak
 //! picking with interpolation, and the natural frequencies of an impulse response.
 //!
-//! Definitions (`reference-uuv.md`, forced-response section): `RMS = sqrt(mean(x^2))`,
+//! Definitions (`docs/reference-uuv.md`, forced-response section): `RMS = sqrt(mean(x^2))`,
 //! `PPV = max - min`, `FFA = 2 |X_m| / N` for the DFT of an integer number `m` of periods
 //! of the excitation. For a steady sinusoid of amplitude A: RMS = A/sqrt 2, PPV = 2A, FFA = A.
 //!

@@ -25,7 +25,7 @@
 //! }
 //!
 //! let def = Squares(10);
-//! let square = |i: usize| -> Result<usize, String> { Ok(i * i) };
+//! let square = |i: usize| -> Result<usize, std::convert::Infallible> { Ok(i * i) };
 //! let all: Vec<usize> = (0..def.0).collect();
 //! let whole = study::evaluate(&all, true, square).unwrap();
 //! let shards: Vec<_> = (0..3)

@@ -489,7 +489,7 @@ impl Metrics {
 /// Options of the time-domain forced response.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TimeDomainOptions {
-    /// steps per excitation period (at least 20, `reference-uuv.md`)
+    /// steps per excitation period (at least 20, `docs/reference-uuv.md`)
     pub steps_per_period: usize,
     /// periods in the analysis window (an integer number, for the FFA)
     pub window_periods: usize,

@@ -65,27 +65,55 @@ fn bad(s: String) -> CliError {
     CliError::Solve(s)
 }
 
+/// Why a list of values (`a,b,c` or `FROM:TO:N`) cannot be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ValuesError {
+    /// A value with a bad number or unit.
+    #[error(transparent)]
+    Unit(#[from] units::UnitError),
+    /// The N of `FROM:TO:N` is not a count.
+    #[error("'{count}' in '{text}' is not a count")]
+    NotACount {
+        /// the N given
+        count: String,
+        /// the whole text
+        text: String,
+    },
+    /// `FROM:TO:N` with N below 2.
+    #[error("'{text}': FROM:TO:N needs N >= 2")]
+    TooFewPoints {
+        /// the whole text
+        text: String,
+    },
+    /// Neither form.
+    #[error("'{text}' is neither a list a,b,c nor FROM:TO:N")]
+    Form {
+        /// the whole text
+        text: String,
+    },
+}
+
 /// Parse `a,b,c` or `FROM:TO:N` with an optional unit of dimension `dim`.
-pub fn parse_values(text: &str, unit: Option<&str>, dim: Dim) -> Result<Vec<f64>, String> {
-    let one = |t: &str| -> Result<f64, String> {
+pub fn parse_values(text: &str, unit: Option<&str>, dim: Dim) -> Result<Vec<f64>, ValuesError> {
+    let one = |t: &str| -> Result<f64, ValuesError> {
         let s = match unit {
             Some(u) => format!("{} {u}", t.trim()),
             None => t.trim().to_string(),
         };
-        units::parse(&s, Some(1), dim)
-            .map(|v| v[0])
-            .map_err(|e| e.to_string())
+        Ok(units::parse(&s, Some(1), dim)?[0])
     };
     let parts: Vec<&str> = text.split(':').collect();
     let v = match parts.as_slice() {
         [a, b, n] => {
             let (a, b) = (one(a)?, one(b)?);
-            let n: usize = n
-                .trim()
-                .parse()
-                .map_err(|_| format!("'{n}' in '{text}' is not a count"))?;
+            let n: usize = n.trim().parse().map_err(|_| ValuesError::NotACount {
+                count: n.to_string(),
+                text: text.to_string(),
+            })?;
             if n < 2 {
-                return Err(format!("'{text}': FROM:TO:N needs N >= 2"));
+                return Err(ValuesError::TooFewPoints {
+                    text: text.to_string(),
+                });
             }
             (0..n)
                 .map(|i| {
@@ -98,11 +126,12 @@ pub fn parse_values(text: &str, unit: Option<&str>, dim: Dim) -> Result<Vec<f64>
                 .collect()
         }
         [_] => text.split(',').map(one).collect::<Result<Vec<_>, _>>()?,
-        _ => return Err(format!("'{text}' is neither a list a,b,c nor FROM:TO:N")),
+        _ => {
+            return Err(ValuesError::Form {
+                text: text.to_string(),
+            });
+        }
     };
-    if v.is_empty() {
-        return Err("no values".into());
-    }
     Ok(v)
 }
 

@@ -11,10 +11,9 @@
 //! the element.
 
 use super::{CliError, print_json};
+use driveline::analyses::chain_sweep::first_modes;
 use driveline::analyses::tmm::from_spec::{SpecChain, SpecChainError};
-use driveline::analyses::tmm::{
-    FreeVibration, FreeVibrationOptions, Motion, free_vibration, from_spec,
-};
+use driveline::analyses::tmm::{Motion, from_spec};
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use serde_json::json;
@@ -61,27 +60,6 @@ pub fn chain_of(sc: &Scenario, line: Option<&str>, motion: Motion) -> Result<Spe
         Some(n) => from_spec::line_chain(&sc.spec, n, motion),
     }
     .map_err(|e| chain_error(sc, e))
-}
-
-/// The first `n` natural frequencies of `c` (band doubled from 100 Hz until `n` are found,
-/// at most 1 MHz), with mode shapes.
-pub fn first_modes(c: &SpecChain, n: usize) -> Result<FreeVibration, String> {
-    let mut f_max = 100.0;
-    loop {
-        let mut o = FreeVibrationOptions::up_to(f_max);
-        o.mode_shapes = true;
-        let fv = free_vibration(&c.chain, &o).map_err(|e| e.to_string())?;
-        if fv.frequencies_hz().len() >= n {
-            return Ok(fv);
-        }
-        if f_max >= 1e6 {
-            return Err(format!(
-                "only {} natural frequencies below 1 MHz",
-                fv.frequencies_hz().len()
-            ));
-        }
-        f_max *= 4.0;
-    }
 }
 
 /// Run `tmm`.

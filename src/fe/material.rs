@@ -41,7 +41,7 @@ impl Material {
     }
 
     /// Shaft steel of the reference line: E = 210 GPa, G = 80.8 GPa, density 7850 kg/m^3
-    /// (`reference-gearbox.md`, "Shaft line").
+    /// (`docs/reference-gearbox.md`, "Shaft line").
     pub fn steel() -> Self {
         Self {
             e: 210e9,

@@ -1,4 +1,4 @@
-//! The reference propulsion train of `reference-gearbox.md` (seed 002), as a scenario
+//! The reference propulsion train of `docs/reference-gearbox.md` (the reduction-gear paper), as a scenario
 //! description ([`ModelSpec`]): twin gas turbines, a locked-train double-helical gearbox (2
 //! input shafts with their high-speed pinions, 4 first-reduction gears, 4 quill shafts, 4
 //! low-speed pinions, the bull gear 2RG), the case hard-mounted or on 8 chocked isolators,
@@ -43,7 +43,7 @@ pub const Y_1RG: f64 = 1.861955;
 pub const Z_1RG: f64 = 1.075;
 /// Case centre of mass (m).
 pub const CASE_CM: [f64; 3] = [1.0, 0.0, 0.0];
-/// Coupling-joint bending spring (N m/rad): `K_rot = K_bend / 2 = 19 421` (seed 002 s. 3.3).
+/// Coupling-joint bending spring (N m/rad): `K_rot = K_bend / 2 = 19 421` (the reduction-gear paper, s. 3.3).
 pub const COUPLING_BENDING: f64 = 38_842.0;
 /// Coupling-joint length (m): `K_y = K_bend / (2 L^2) = 1554 N/m`.
 pub fn coupling_length() -> f64 {
@@ -546,7 +546,7 @@ impl ReferenceGearbox {
 /// paper's Fig. 9 quantities and the bull-gear bearing loads.
 pub const OUTPUTS_TITLE: &str = "Fig. 9 quantities and GB1, GB2";
 
-/// The paper's synthesis problem (seed 002 section 6, Table 2): the case on its eight
+/// The paper's synthesis problem (the reduction-gear paper, section 6, Table 2): the case on its eight
 /// isolators, the thrust bearing's vertical reaction and the bull-gear bearings' load
 /// magnitudes within 85-115 % of the hard-mounted steady state.
 pub fn paper_synthesis_options() -> SynthesisOptions {

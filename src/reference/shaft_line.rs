@@ -1,4 +1,4 @@
-//! The reference shaft line of `reference-gearbox.md` ("Shaft line"), seed 002 section 3.5.
+//! The reference shaft line of `docs/reference-gearbox.md` ("Shaft line"), the reduction-gear paper, section 3.5.
 //!
 //! Hollow steel shaft, d_o = 0.60 m, d_i = 0.25 m, E = 210 GPa, G = 80.8 GPa,
 //! rho = 7850 kg/m^3, from the flange at x = -1.0 m to the propeller at x = -110.0 m,

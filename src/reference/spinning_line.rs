@@ -10,7 +10,7 @@ use crate::fe;
 use crate::model::{Marker, Model, ModelBuilder, RigidBody};
 use crate::reference::shaft_line;
 
-/// The 109 m reference line of `reference-gearbox.md`, free-free, reduced with `options` on
+/// The 109 m reference line of `docs/reference-gearbox.md`, free-free, reduced with `options` on
 /// its 13 interface nodes, as a linear node `line` with the superelement `shaft_line`;
 /// supports at the thrust bearing `TB` (lateral and axial) and the line bearings `B1`..`B10`
 /// (lateral); a massless hub `hub` at the flange whose spin is prescribed at `speed`

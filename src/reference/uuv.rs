@@ -1,4 +1,4 @@
-//! The reference UUV propulsion shaft of `reference-uuv.md` (seed 001): drive shaft,
+//! The reference UUV propulsion shaft of `docs/reference-uuv.md` (the UUV shaft paper): drive shaft,
 //! flexible coupling with two hubs, stern shaft, clamped at bearing #1 for vibration.
 //! Every number below is the reference document's; the studies built on it are in
 //! [`super::uuv_study`] and [`super::uuv_sweep`].
@@ -17,7 +17,7 @@ use crate::analyses::tmm::{Boundary, C64, Chain, Field, Point, Spring};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Shear modulus of the shaft steel (Pa), *assumed* in `reference-uuv.md`.
+/// Shear modulus of the shaft steel (Pa), *assumed* in `docs/reference-uuv.md`.
 pub const SHEAR_MODULUS: f64 = 80.8e9;
 /// Young's modulus (Pa).
 pub const YOUNGS_MODULUS: f64 = 210e9;
@@ -33,15 +33,15 @@ pub const STERN_HUB_X: f64 = 0.187;
 pub const END_X: f64 = 0.434;
 /// Bearing centres #1..#4, X (m).
 pub const BEARING_X: [f64; 4] = [0.015, 0.132, 0.222, 0.389];
-/// Coupling stiffnesses of the study, N m/deg (seed 001, Table 2 and Fig. 8).
+/// Coupling stiffnesses of the study, N m/deg (the UUV shaft paper, Table 2 and Fig. 8).
 pub const STIFFNESS_NM_PER_DEG: [f64; 9] = [
     200.0, 300.0, 400.0, 500.0, 600.0, 700.0, 800.0, 900.0, 1000.0,
 ];
-/// Speeds of the study, rpm (seed 001, Figs. 9-11).
+/// Speeds of the study, rpm (the UUV shaft paper, Figs. 9-11).
 pub const SPEEDS_RPM: [f64; 9] = [
     12_000.0, 18_000.0, 24_000.0, 30_000.0, 36_000.0, 42_000.0, 48_000.0, 54_000.0, 60_000.0,
 ];
-/// Seed 001 Table 2: (k N m/deg, first natural frequency Hz).
+/// The UUV shaft paper Table 2: (k N m/deg, first natural frequency Hz).
 pub const TABLE2: [(f64, f64); 8] = [
     (300.0, 335.0),
     (400.0, 385.0),
@@ -77,7 +77,7 @@ pub enum Shaft {
 /// A solid segment of constant diameter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
-    /// name in `reference-uuv.md` (D1..D3, S1..S4)
+    /// name in `docs/reference-uuv.md` (D1..D3, S1..S4)
     pub name: &'static str,
     /// shaft
     pub shaft: Shaft,
@@ -193,7 +193,7 @@ pub struct PartMass {
     pub polar_inertia: f64,
 }
 
-/// Masses and polar inertias of every part (`reference-uuv.md`, "What a run must report").
+/// Masses and polar inertias of every part (`docs/reference-uuv.md`, "What a run must report").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MassReport {
     /// each segment
@@ -319,7 +319,7 @@ pub fn torsional_chain(coupling_stiffness: f64, end_torque: Option<C64>) -> Chai
     c.station("end").end(Boundary::Free)
 }
 
-/// The torsional FE of `reference-uuv.md` ("Torsional model"): 2-node elements (at most
+/// The torsional FE of `docs/reference-uuv.md` ("Torsional model"): 2-node elements (at most
 /// `max_element_length` in every interval between breakpoints) with stiffness `G Ip / l`
 /// and consistent mass `rho Ip l / 6 [[2, 1], [1, 2]]`, hub disks at the shaft end nodes,
 /// the coupling spring between them, the node at bearing #1 removed (clamped). Nodes are
@@ -346,18 +346,30 @@ pub struct TorsionalFe {
     pub end: usize,
 }
 
+/// Why the torsional FE model of the reference shaft cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum TorsionalFeError {
+    /// A size or stiffness is not a finite positive number.
+    #[error("{quantity} must be finite and > 0, got {value}")]
+    NotPositive {
+        /// `"coupling stiffness"` (N m/rad) or `"element length"` (m).
+        quantity: &'static str,
+        /// The value given.
+        value: f64,
+    },
+}
+
 impl TorsionalFe {
     /// Build the model for coupling stiffness `k` (N m/rad) and element length bound (m).
-    pub fn new(coupling_stiffness: f64, max_element_length: f64) -> Result<Self, String> {
-        if !(coupling_stiffness.is_finite() && coupling_stiffness > 0.0) {
-            return Err(format!(
-                "coupling stiffness must be finite and > 0, got {coupling_stiffness}"
-            ));
-        }
-        if !(max_element_length.is_finite() && max_element_length > 0.0) {
-            return Err(format!(
-                "element length must be finite and > 0, got {max_element_length}"
-            ));
+    pub fn new(coupling_stiffness: f64, max_element_length: f64) -> Result<Self, TorsionalFeError> {
+        for (quantity, value) in [
+            ("coupling stiffness", coupling_stiffness),
+            ("element length", max_element_length),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(TorsionalFeError::NotPositive { quantity, value });
+            }
         }
         let mut x = Vec::new();
         // elements: (node a, node b, G Ip / l, rho Ip l / 6)

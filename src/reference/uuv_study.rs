@@ -1,7 +1,7 @@
 //! The studies of the UUV shaft paper on the reference model ([`super::uuv`]): the modal
 //! model of the clamped shaft ([`ModalModel::uuv`]), natural frequencies against coupling
 //! stiffness beside the paper's Table 2, and the whole study a run must report
-//! (`reference-uuv.md`): masses, frequencies, forced response, impact tests. The analyses
+//! (`docs/reference-uuv.md`): masses, frequencies, forced response, impact tests. The analyses
 //! themselves are the generic ones of [`crate::analyses::torsional`].
 //!
 //! ```
@@ -35,7 +35,7 @@ impl ModalModel {
     /// reported at the two hubs and the stern end.
     pub fn uuv(coupling_stiffness: f64, max_element_length: f64) -> Result<Self, TorsionalError> {
         let fe = TorsionalFe::new(coupling_stiffness, max_element_length)
-            .map_err(TorsionalError::InvalidInput)?;
+            .map_err(|e| TorsionalError::InvalidInput(e.to_string()))?;
         let dofs = ChainDofs {
             drive_hub: fe.drive_hub,
             stern_hub: fe.stern_hub,
@@ -112,7 +112,7 @@ pub fn natural_frequencies(
 /// Options of [`uuv_study`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UuvStudyOptions {
-    /// element length bound of the FE (m); `reference-uuv.md` asks for at most 1.25 mm
+    /// element length bound of the FE (m); `docs/reference-uuv.md` asks for at most 1.25 mm
     pub max_element_length: f64,
     /// stiffnesses of the forced-response study (N m/deg)
     pub forced_stiffness_nm_per_deg: Vec<f64>,
@@ -136,7 +136,7 @@ impl Default for UuvStudyOptions {
     }
 }
 
-/// Everything `reference-uuv.md` says a run must report.
+/// Everything `docs/reference-uuv.md` says a run must report.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UuvStudyReport {
     /// mass and polar inertia of every part

@@ -75,7 +75,7 @@ pub struct SweepSpec {
 
 impl SweepSpec {
     /// The UUV shaft paper's grid: k = 300..1000 N m/deg (8 values) x 12 000..60 000 rpm
-    /// (9 values), orders 1x and 2x, closed form, 1.25 mm elements (`reference-uuv.md`).
+    /// (9 values), orders 1x and 2x, closed form, 1.25 mm elements (`docs/reference-uuv.md`).
     pub fn seed001() -> Self {
         Self {
             stiffness_nm_per_deg: uuv::STIFFNESS_NM_PER_DEG[1..].to_vec(),

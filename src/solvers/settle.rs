@@ -1,4 +1,4 @@
-//! Settle detection and averaging for time integration (seed 002 section 5: the paper
+//! Settle detection and averaging for time integration (the reduction-gear paper, section 5: the paper
 //! integrates 1 s to settle and averages the next 2 s). A [`SettleMonitor`] observes the
 //! run, declares steady state when every chosen channel is stationary within a tolerance
 //! over a window (or at a fixed time), then averages each channel over the averaging

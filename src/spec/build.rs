@@ -245,7 +245,7 @@ impl ModelSpec {
             f.mass.insert(b.name.clone(), self.mass_properties(b)?);
         }
         // quill shafts with split mass: half of the tube to each end body (the half next to
-        // it), as the paper does (seed 002 section 3.2)
+        // it), as the paper does (the reduction-gear paper, section 3.2)
         for q in self.quill_shafts.iter().filter(|q| q.split_mass) {
             let a = f.frame(&q.parent, &q.origin);
             let axis = a.rotation * Vector3::x();

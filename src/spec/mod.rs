@@ -105,13 +105,13 @@ pub struct ModelSpec {
     /// Cylindrical isolators between ground and a body.
     #[serde(default)]
     pub mounts: Vec<MountSpec>,
-    /// Coupling joints (seed 002 section 3.3).
+    /// Coupling joints (the reduction-gear paper, section 3.3).
     #[serde(default)]
     pub coupling_joints: Vec<CouplingJointSpec>,
-    /// Couplings (flange, gear, disc, diaphragm, fluid, elastomeric; seed 000, seed 001).
+    /// Couplings (flange, gear, disc, diaphragm, fluid, elastomeric; the couplings paper, the UUV shaft paper).
     #[serde(default)]
     pub couplings: Vec<CouplingSpec>,
-    /// Hertzian ball bearings (seed 001 eq. 1-3).
+    /// Hertzian ball bearings (the UUV shaft paper, eq. 1-3).
     #[serde(default)]
     pub ball_bearings: Vec<BallBearingSpec>,
     /// Gear meshes.

@@ -44,7 +44,7 @@ pub const DESIGN_BOUNDS: [(f64, f64); 8] = [
     (0.5, 1.3),
 ];
 
-/// Damping time of the isolators in `reference-gearbox.md`: `D = 1e-3 s * K`.
+/// Damping time of the isolators in `docs/reference-gearbox.md`: `D = 1e-3 s * K`.
 pub const REFERENCE_DAMPING_TIME: f64 = 1e-3;
 
 /// The reduction-gear paper's Table 3: the published f_RX (Hz) at iterations 0 and 5.
@@ -208,7 +208,7 @@ impl SuspensionDesign {
 /// `J_i = K_totRX,i / (2 pi f_RX,i)^2`; the least-squares fit of `ln f` over the two rows
 /// is the geometric mean of the `J_i` (3162.8 kg m^2; the rows alone give 3161.7 and 3163.9).
 ///
-/// Note: this is about 1/100 of the J_xx of the `reference-gearbox.md` bodies about the
+/// Note: this is about 1/100 of the J_xx of the `docs/reference-gearbox.md` bodies about the
 /// case CM (about 3.4e5 kg m^2, the case alone 1.6e5), i.e. a radius of gyration of 0.19 m
 /// for an 86 t gearbox. A scenario with the reference inertias therefore gives f_RX near
 /// 14 Hz at iteration 0, not 147.8 Hz; the paper's frequencies are reproduced only with

@@ -24,7 +24,7 @@ pub struct Isolator {
 
 impl Isolator {
     /// An isolator with damping `D = damping_time * K` (axial and radial alike;
-    /// `reference-gearbox.md` uses 1e-3 s). The axis is normalised.
+    /// `docs/reference-gearbox.md` uses 1e-3 s). The axis is normalised.
     pub fn new(
         position: [f64; 3],
         axis: [f64; 3],

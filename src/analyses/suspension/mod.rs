@@ -12,7 +12,7 @@
 //!   six uncoupled frequencies, and the Table 3 designs.
 //!
 //! Frame: body frame at the centre of mass (CM), axes parallel to the global frame of
-//! `reference-gearbox.md` (x along the shaft line, z up). Coordinates of the 6x6 matrices:
+//! `docs/reference-gearbox.md` (x along the shaft line, z up). Coordinates of the 6x6 matrices:
 //! `[ux, uy, uz, rx, ry, rz]` (CM translation, small rotations).
 //!
 //! ```

@@ -1,8 +1,8 @@
-//! The suspended gearbox in the full model (issue 6, part 5c; seed 002 section 6): the
+//! The suspended gearbox in the full model (issue 6, part 5c; the reduction-gear paper, section 6): the
 //! paper's eight-isolator layout read from and written into a scenario, the mass
 //! properties of the suspended assembly, and the six suspension modes of the full model
 //! (flexible shaft line, gears, couplings, isolators) side by side with the closed form
-//! (seed 002 eq. 1, uncoupled) and the coupled 6x6 rigid-body model.
+//! (the reduction-gear paper, eq. 1, uncoupled) and the coupled 6x6 rigid-body model.
 //!
 //! # What is compared
 //! - **closed form**: [`SuspensionDesign::uncoupled_frequencies`] with the mass and the
@@ -79,9 +79,9 @@ pub enum SuspensionFullError {
         /// The bodies the mounts carry.
         found: Vec<String>,
     },
-    /// The mounts of the case do not follow seed 002's eight-isolator layout.
+    /// The mounts of the case do not follow the reduction-gear paper's eight-isolator layout.
     #[error(
-        "mount '{mount}' on '{body}': {why} (seed 002 section 6 layout: six vertical isolators at (+/-x_A | 0, +/-y_A, z_A), two axial at (x_B, +/-y_B, z_B), one K_a and K_r)"
+        "mount '{mount}' on '{body}': {why} (the reduction-gear paper, section 6 layout: six vertical isolators at (+/-x_A | 0, +/-y_A, z_A), two axial at (x_B, +/-y_B, z_B), one K_a and K_r)"
     )]
     Layout {
         /// The body.
@@ -272,7 +272,7 @@ pub struct SuspensionComparison {
     pub layout: MountLayout,
     /// The suspended assembly.
     pub assembly: AssemblyInertia,
-    /// Seed 002 eq. 1 with the assembly's mass and diagonal inertia, `[X, Y, Z, RX, RY, RZ]` (Hz).
+    /// The reduction-gear paper eq. 1 with the assembly's mass and diagonal inertia, `[X, Y, Z, RX, RY, RZ]` (Hz).
     pub closed_form_hz: [f64; 6],
     /// The coupled 6x6 modes, ascending.
     pub coupled: Vec<CoupledMode>,
@@ -316,7 +316,7 @@ impl SuspensionComparison {
             a.inertia[1][1],
             a.inertia[2][2]
         );
-        s += "  closed form (seed 002 eq. 1, uncoupled):";
+        s += "  closed form (the reduction-gear paper, eq. 1, uncoupled):";
         for (d, f) in DIRECTIONS.iter().zip(self.closed_form_hz) {
             s += &format!("  f_{d} {f:.2}");
         }
@@ -407,7 +407,7 @@ pub fn suspended_body(
 }
 
 /// The suspension of a model already solved (`spec` compiled into `model`, its direct
-/// steady state `state`), when it has one on seed 002's eight-isolator layout: `None`
+/// steady state `state`), when it has one on the reduction-gear paper's eight-isolator layout: `None`
 /// when no body is suspended, or when its mounts do not follow that layout (the closed
 /// form and the 6x6 are defined for it only).
 pub fn suspension_at(

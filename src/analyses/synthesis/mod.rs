@@ -1,4 +1,4 @@
-//! Synthesis of the gearbox suspension (issue 6, part 6; seed 002 section 6, Table 2,
+//! Synthesis of the gearbox suspension (issue 6, part 6; the reduction-gear paper, section 6, Table 2,
 //! Table 3, Fig. 12): minimise the highest suspension frequency over the eight design
 //! variables `K_a, K_r, x_A, y_A, z_A, x_B, y_B, z_B` within the Table 2 bounds, subject to
 //! the coupling-joint misalignments within their limits and the bearing loads the caller
@@ -49,7 +49,7 @@ use serde::Serialize;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Objective {
-    /// Seed 002 eq. 1, uncoupled (the paper's objective).
+    /// The reduction-gear paper eq. 1, uncoupled (the paper's objective).
     ClosedForm,
     /// The coupled 6x6 rigid-body modes of the assembly on its isolators.
     #[default]
@@ -179,7 +179,7 @@ impl Default for SynthesisOptions {
             rho_begin: 0.1,
             ftol_rel: 1e-6,
             loads: Vec::new(),
-            // seed 002 Table 2
+            // the reduction-gear paper, Table 2
             load_band: (0.85, 1.15),
             body: None,
             // 1 % of a constraint's range (loads: 1 % of R_hard; misalignments 1 % of the limit)

@@ -11,7 +11,7 @@ impl SynthesisResult {
             "suspension synthesis of '{}' (objective: highest {} suspension frequency; {} evaluations, COBYLA {})\n",
             self.scenario,
             match self.objective {
-                Objective::ClosedForm => "closed-form (seed 002 eq. 1)",
+                Objective::ClosedForm => "closed-form (the reduction-gear paper, eq. 1)",
                 Objective::Coupled => "coupled 6x6",
                 Objective::Full => "full-model",
             },

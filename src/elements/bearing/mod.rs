@@ -1,4 +1,4 @@
-//! Bearings: Hertzian ball bearings from geometry (seed 001, eq. 1-3).
+//! Bearings: Hertzian ball bearings from geometry (the UUV shaft paper, eq. 1-3).
 
 pub mod ball_element;
 pub mod hertz_ball;

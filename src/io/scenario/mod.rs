@@ -59,7 +59,7 @@ pub struct ScenarioError {
     pub file: String,
     /// Position, when known.
     pub loc: Option<Loc>,
-    /// The element, e.g. `<bearing name="GB1">`.
+    /// The element, e.g. `<bearing name="front_bearing">`.
     pub element: Option<String>,
     /// What is wrong.
     pub message: String,
@@ -151,7 +151,7 @@ impl SourceMap {
         self.items.insert(name.to_string(), (loc, element));
     }
     /// Position and element of the item called `name` (generated names such as
-    /// `"GB1@case"` resolve to their owner `"GB1"`).
+    /// `"front_bearing@housing"` resolve to their owner `"front_bearing"`).
     pub fn locate(&self, name: &str) -> Option<&(Loc, String)> {
         self.items.get(name).or_else(|| self.items.get(owner(name)))
     }

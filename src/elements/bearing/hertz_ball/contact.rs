@@ -22,7 +22,7 @@ pub struct Material {
 
 impl Material {
     /// Through-hardened bearing steel as used in this crate's reference models:
-    /// E = 210 GPa, nu = 0.3 (the project's steel, `reference-uuv.md`). Harris uses
+    /// E = 210 GPa, nu = 0.3 (the project's steel, `docs/reference-uuv.md`). Harris uses
     /// 207.5 GPa; the contact constants scale with E' and so change by 1.2 % between the two.
     pub const STEEL: Material = Material {
         elastic_modulus: 210.0e9,
@@ -306,7 +306,7 @@ impl HertzContact {
     }
 }
 
-/// Inner and outer contacts in series (seed 001, eq. 1-3 context; Harris ch. 7):
+/// Inner and outer contacts in series (the UUV shaft paper, eq. 1-3 context; Harris ch. 7):
 /// `K_n = 1 / ((1/K_i)^(2/3) + (1/K_o)^(2/3))^(3/2)`.
 pub fn series_stiffness_constant(k_i: f64, k_o: f64) -> f64 {
     1.0 / ((1.0 / k_i).powf(2.0 / 3.0) + (1.0 / k_o).powf(2.0 / 3.0)).powf(1.5)

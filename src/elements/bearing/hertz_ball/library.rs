@@ -1,4 +1,4 @@
-//! Library entries: the four bearings of seed 001 Table 1 and the ISO 5753-1 radial
+//! Library entries: the four bearings of the UUV shaft paper, Table 1 and the ISO 5753-1 radial
 //! internal clearance of deep-groove ball bearings.
 
 use super::{Arrangement, BallBearing, BallBearingGeometry, BearingError, Material};
@@ -8,7 +8,7 @@ use super::{Arrangement, BallBearing, BallBearingGeometry, BearingError, Materia
 pub enum Iso5753Group {
     /// Group 2 (C2), smaller than normal.
     C2,
-    /// Group N ("Normal", written C0 in many catalogues and in seed 001).
+    /// Group N ("Normal", written C0 in many catalogues and in the UUV shaft paper).
     Normal,
     /// Group 3 (C3), larger than normal.
     C3,
@@ -71,7 +71,7 @@ pub fn iso5753_deep_groove_clearance(
         })
 }
 
-/// Seed 001 Table 1 (mm) with the assumed bores of `reference-uuv.md` (mm):
+/// The UUV shaft paper Table 1 (mm) with the assumed bores of `docs/reference-uuv.md` (mm):
 /// `(pitch dia, balls, ball dia, r_i, r_o, bore)`.
 const TABLE1: [(f64, usize, f64, f64, f64, f64); 4] = [
     (102.500, 18, 10.319, 5.260, 5.370, 85.0),
@@ -81,9 +81,9 @@ const TABLE1: [(f64, usize, f64, f64, f64, f64); 4] = [
 ];
 
 impl BallBearing {
-    /// Bearing `#n` (1 to 4) of seed 001 Table 1: deep-groove, steel balls and rings
+    /// Bearing `#n` (1 to 4) of the UUV shaft paper, Table 1: deep-groove, steel balls and rings
     /// ([`Material::STEEL`], E = 210 GPa, nu = 0.3), clearance "C0" = ISO 5753-1 group N
-    /// taken at the middle of its range for the bore of `reference-uuv.md`:
+    /// taken at the middle of its range for the bore of `docs/reference-uuv.md`:
     /// #1 bore 85 mm: 12-36 um -> 24 um; #2 60 mm: 8-28 um -> 18 um;
     /// #3 45 mm: 6-23 um -> 14.5 um; #4 50 mm (range "over 40 incl. 50"): 6-23 um -> 14.5 um.
     pub fn uuv_table1(n: usize) -> Result<Self, BearingError> {
@@ -105,7 +105,7 @@ impl BallBearing {
         })
     }
 
-    /// The bore (m) assumed for seed 001 Table 1 bearing `#n` (`reference-uuv.md`).
+    /// The bore (m) assumed for the UUV shaft paper, Table 1 bearing `#n` (`docs/reference-uuv.md`).
     pub fn uuv_table1_bore(n: usize) -> Result<f64, BearingError> {
         TABLE1
             .get(n.wrapping_sub(1))

@@ -1,4 +1,4 @@
-//! Hertzian ball bearings from geometry (seed 001, eq. 1-3; Harris & Kotzalas, *Rolling
+//! Hertzian ball bearings from geometry (the UUV shaft paper, eq. 1-3; Harris & Kotzalas, *Rolling
 //! Bearing Analysis*, ch. 6-7).
 //!
 //! From the geometry (pitch diameter, ball count and diameter, groove radii, radial internal
@@ -14,7 +14,7 @@
 //!
 //! ```
 //! use driveline::elements::bearing::hertz_ball::BallBearing;
-//! let b = BallBearing::uuv_table1(1).unwrap();          // seed 001, Table 1, bearing #1
+//! let b = BallBearing::uuv_table1(1).unwrap();          // the UUV shaft paper, Table 1, bearing #1
 //! let loads = b.loads([0.0, 20e-6, 0.0, 0.0, 0.0]);     // 20 um radial
 //! assert!(loads.force[1] < 0.0);                          // the rings push the inner ring back
 //! let sol = b.solve_radial_axial(1000.0, 0.0).unwrap(); // 1 kN radial load
@@ -61,7 +61,7 @@ pub enum BearingError {
         residual: f64,
     },
     /// No library entry of that number.
-    #[error("no bearing #{0} in seed 001 Table 1 (entries are 1 to 4)")]
+    #[error("no bearing #{0} in the UUV shaft paper, Table 1 (entries are 1 to 4)")]
     UnknownEntry(usize),
 }
 
@@ -178,7 +178,7 @@ impl BallBearing {
     /// bearing, `alpha_0` for an angular-contact one) and held constant, so the bearing is
     /// conservative and its tangent stiffness symmetric. The change of `gamma = D cos(alpha)
     /// / d_m` with the operating angle moves `K_n` by well under 1 % for the bearings of
-    /// seed 001 at 20 degrees (see [`BallBearing::contact_constants_at`]).
+    /// the UUV shaft paper at 20 degrees (see [`BallBearing::contact_constants_at`]).
     pub fn new(geometry: BallBearingGeometry) -> Result<Self, BearingError> {
         let g = geometry;
         let dm = positive("pitch diameter", g.pitch_diameter)?;
@@ -271,7 +271,7 @@ impl BallBearing {
     pub fn outer_contact(&self) -> &HertzContact {
         &self.outer
     }
-    /// Series load-deflection constant `K_n` (N/m^1.5) of one ball (seed 001 eq. 2).
+    /// Series load-deflection constant `K_n` (N/m^1.5) of one ball (the UUV shaft paper, eq. 2).
     pub fn k_n(&self) -> f64 {
         self.k_n
     }
@@ -347,7 +347,7 @@ impl BallBearing {
     /// psi)` and radial `r = r0 + dy cos psi + dz sin psi` (small tilts); the loaded distance
     /// is `s = sqrt(a^2 + r^2)`, the contact deflection `delta = s - A` (inner and outer in
     /// series), the contact angle `atan2(a, r)`, and `Q = K_n delta^1.5` where `delta > 0`
-    /// (no tensile load, seed 001 eq. 3). Forces and moments are the generalized forces
+    /// (no tensile load, the UUV shaft paper, eq. 3). Forces and moments are the generalized forces
     /// `-dU/du` of the Hertz energy `U = sum 2/5 K_n delta^2.5`, so the returned stiffness is
     /// exactly their Jacobian and symmetric.
     pub fn loads_into(&self, disp: [f64; 5], cage_angle: f64, out: &mut BearingLoads) {
@@ -410,7 +410,7 @@ impl BallBearing {
 
     /// Radial force magnitude for a pure radial displacement `delta_r` along +y, everything
     /// else zero: `sum_j Q_j cos(alpha_j) cos(psi_j)` (N). For a deep-groove bearing this is
-    /// `sum K_n (delta_r cos psi - P_d/2)^1.5 cos psi` over the loaded balls (seed 001 eq. 2).
+    /// `sum K_n (delta_r cos psi - P_d/2)^1.5 cos psi` over the loaded balls (the UUV shaft paper, eq. 2).
     pub fn radial_force_at(&self, delta_r: f64) -> f64 {
         -self.loads([0.0, delta_r, 0.0, 0.0, 0.0]).force[1]
     }
