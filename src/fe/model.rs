@@ -395,6 +395,7 @@ impl BeamModel {
     ) -> FeResult<Vec<BeamRecovery>> {
         let nn = self.nodes.len();
         let mut beams = Vec::with_capacity(self.elements.len());
+        let mut last: Option<(ElementKey, Box<ElementMatrices>)> = None;
         for (ie, e) in self.elements.iter().enumerate() {
             let bad = |reason: ElementProblem| FeError::InvalidElement {
                 element: ie,
@@ -417,22 +418,47 @@ impl BeamModel {
             );
             let (l, r) = beam::element_frame(&p1, &p2, e.reference.map(Vector3::from))
                 .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
-            let kl = beam::try_beam_local_stiffness(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
-            let ml = beam::beam_local_mass(l, &e.section, &e.material, e.shear, e.rotary_inertia)
-                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
-            let gl = beam::beam_local_gyroscopic(l, &e.section, &e.material, e.shear)
-                .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+            // A line meshes into runs of equal elements (same length, section, material and
+            // frame): their matrices are computed once per run, bit for bit the same.
+            let key = ElementKey {
+                length: l.to_bits(),
+                rotation: r.map(f64::to_bits),
+                section: e.section,
+                material: e.material,
+                shear: e.shear,
+                rotary_inertia: e.rotary_inertia,
+            };
+            if last.as_ref().is_none_or(|(k, _)| *k != key) {
+                let kl = beam::try_beam_local_stiffness(l, &e.section, &e.material, e.shear)
+                    .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+                let ml =
+                    beam::beam_local_mass(l, &e.section, &e.material, e.shear, e.rotary_inertia)
+                        .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+                let gl = beam::beam_local_gyroscopic(l, &e.section, &e.material, e.shear)
+                    .map_err(|err| bad(ElementProblem::Beam(Box::new(err))))?;
+                let global = ElementMatrices {
+                    k: beam::local_to_global(&r, &kl),
+                    m: beam::local_to_global(&r, &ml),
+                    g: beam::local_to_global(&r, &gl),
+                    kl,
+                    ml,
+                };
+                last = Some((key, Box::new(global)));
+            }
+            let Some((_, em)) = last.as_ref() else {
+                unreachable!("set just above")
+            };
+            let (kl, ml) = (em.kl, em.ml);
             // spin about `axis` is a spin (axis . e_x) Omega about the element's local x
             let spin = axis.dot(&r.row(0).transpose());
             let dofs: [usize; 12] = std::array::from_fn(|i| {
                 let node = if i < 6 { e.node1 } else { e.node2 };
                 DOF_PER_NODE * node + i % 6
             });
-            k.add_block(&dofs, &beam::local_to_global(&r, &kl));
-            m.add_block(&dofs, &beam::local_to_global(&r, &ml));
+            k.add_block(&dofs, &em.k);
+            m.add_block(&dofs, &em.m);
             if spin != 0.0 {
-                g.add_block(&dofs, &(spin * beam::local_to_global(&r, &gl)));
+                g.add_block(&dofs, &(spin * em.g));
             }
             beams.push(BeamRecovery {
                 element: ie,
@@ -497,4 +523,26 @@ impl BeamModel {
         }
         Ok(())
     }
+}
+
+/// What a beam element's matrices depend on.
+#[derive(PartialEq)]
+struct ElementKey {
+    /// length and frame, bit for bit
+    length: u64,
+    rotation: nalgebra::Matrix3<u64>,
+    section: Section,
+    material: Material,
+    shear: beam::ShearModel,
+    rotary_inertia: bool,
+}
+
+/// A beam element's local stiffness and mass, and its global stiffness, mass and
+/// gyroscopic matrices (per unit spin).
+struct ElementMatrices {
+    kl: beam::Mat12,
+    ml: beam::Mat12,
+    k: beam::Mat12,
+    m: beam::Mat12,
+    g: beam::Mat12,
 }

@@ -213,11 +213,21 @@ pub(crate) fn lowest_split(
             map[g] = usize::MAX;
         }
         let nc = comp.len();
-        if let Some(&(_, _, first)) = solved
+        // the other bending plane of a span is the same pencil up to the signs of its
+        // rotations: K2 = D K1 D, M2 = D M1 D with D = diag(+-1), so X2 = D X1
+        if let Some((first, d)) = solved
             .iter()
-            .find(|(ks, ms, _)| same_matrix(ks, &kc) && same_matrix(ms, &mc))
+            .find_map(|(ks, ms, first)| sign_similarity(ks, ms, &kc, &mc).map(|d| (*first, d)))
         {
-            let (lam, x) = (pairs_of(&pairs, first), vecs[first].clone());
+            let lam = pairs_of(&pairs, first);
+            let mut x = vecs[first].clone();
+            for (r, &dr) in d.iter().enumerate() {
+                if dr < 0.0 {
+                    for c in 0..x.ncols() {
+                        x[(r, c)] = -x[(r, c)];
+                    }
+                }
+            }
             match want {
                 Want::Count(c) => wanted = wanted.max(c.min(n)),
                 Want::Below(t) => wanted += lam.iter().filter(|&&v| v < t).count(),
@@ -290,17 +300,57 @@ fn pairs_of(pairs: &[(f64, usize, usize)], ci: usize) -> Vec<f64> {
     own.into_iter().map(|p| p.1).collect()
 }
 
-/// Same shape, same pattern and bitwise the same values.
-fn same_matrix(a: &Sparse, b: &Sparse) -> bool {
-    let (a, b) = (a.as_ref(), b.as_ref());
-    a.nrows() == b.nrows()
-        && a.ncols() == b.ncols()
-        && a.symbolic().col_ptr() == b.symbolic().col_ptr()
-        && a.symbolic().row_idx() == b.symbolic().row_idx()
-        && a.val()
-            .iter()
-            .zip(b.val())
-            .all(|(x, y)| x.to_bits() == y.to_bits())
+/// `D` (entries +-1) with `K2 = D K1 D` and `M2 = D M1 D` bit for bit, if there is one
+/// (`D = I`: the same pencil): same shapes, same patterns, entries equal in magnitude and
+/// their signs consistent with one `D`, found along the pattern from `d_0 = 1`.
+fn sign_similarity(k1: &Sparse, m1: &Sparse, k2: &Sparse, m2: &Sparse) -> Option<Vec<f64>> {
+    let same_pattern = |a: &Sparse, b: &Sparse| {
+        let (a, b) = (a.as_ref(), b.as_ref());
+        a.nrows() == b.nrows()
+            && a.ncols() == b.ncols()
+            && a.symbolic().col_ptr() == b.symbolic().col_ptr()
+            && a.symbolic().row_idx() == b.symbolic().row_idx()
+            && a.val()
+                .iter()
+                .zip(b.val())
+                .all(|(x, y)| x.abs().to_bits() == y.abs().to_bits())
+    };
+    if !(same_pattern(k1, k2) && same_pattern(m1, m2)) {
+        return None;
+    }
+    let n = k1.nrows();
+    let mut d = vec![0.0f64; n];
+    let mut stack = Vec::new();
+    for start in 0..n {
+        if d[start] != 0.0 {
+            continue;
+        }
+        d[start] = 1.0;
+        stack.push(start);
+        while let Some(j) = stack.pop() {
+            for (a, b) in [(k1, k2), (m1, m2)] {
+                let (rows, v1) = sparse::col(a.as_ref(), j);
+                let v2 = sparse::col(b.as_ref(), j).1;
+                for ((&i, &x), &y) in rows.iter().zip(v1).zip(v2) {
+                    if x != 0.0 && d[i] == 0.0 {
+                        d[i] = if (x < 0.0) == (y < 0.0) { d[j] } else { -d[j] };
+                        stack.push(i);
+                    }
+                }
+            }
+        }
+    }
+    let consistent = |a: &Sparse, b: &Sparse| {
+        (0..n).all(|j| {
+            let (rows, v1) = sparse::col(a.as_ref(), j);
+            let v2 = sparse::col(b.as_ref(), j).1;
+            rows.iter()
+                .zip(v1)
+                .zip(v2)
+                .all(|((&i, &x), &y)| (d[i] * d[j] * x).to_bits() == y.to_bits())
+        })
+    };
+    (consistent(k1, k2) && consistent(m1, m2)).then_some(d)
 }
 
 /// Dense generalized symmetric eigenproblem K x = lambda M x (all pairs, ascending,
@@ -408,19 +458,20 @@ mod tests {
     use super::*;
     use faer::sparse::Triplet;
 
-    /// Three decoupled chains, the first and the third equal: the split solve (the third
-    /// taken from the first) gives the spectrum of the whole pencil solved densely, with the
-    /// repeated pairs twice; tolerance 1e-12 relative (two dense solves of the same
-    /// eigenvalues in different orders of operations).
+    /// Four decoupled chains, the first and the third equal, the fourth the first with
+    /// alternating signs (D K D, D = diag(1, -1, 1, ...)): the split solve (the third and
+    /// fourth taken from the first) gives the spectrum of the whole pencil solved densely,
+    /// with the repeated pairs three times, and exact eigenvectors; tolerance 1e-12 relative
+    /// (dense solves of the same eigenvalues in different orders of operations).
     #[test]
-    fn equal_components_are_solved_once_and_counted_twice() {
-        let blocks = [(5usize, 1.0f64), (4, 2.5), (5, 1.0)];
+    fn equal_and_sign_similar_components_are_solved_once() {
+        let blocks = [(5usize, 1.0f64), (4, 2.5), (5, 1.0), (5, -1.0)];
         let n: usize = blocks.iter().map(|b| b.0).sum();
         let (mut tk, mut tm) = (Vec::new(), Vec::new());
         let mut o = 0;
         for &(len, k) in &blocks {
             for i in 0..len {
-                tk.push(Triplet::new(o + i, o + i, 2.0 * k));
+                tk.push(Triplet::new(o + i, o + i, 2.0 * k.abs()));
                 tm.push(Triplet::new(o + i, o + i, 1.0 + 0.1 * i as f64));
                 if i + 1 < len {
                     tk.push(Triplet::new(o + i, o + i + 1, -k));
