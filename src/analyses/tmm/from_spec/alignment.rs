@@ -2,7 +2,7 @@
 //! a flexible body's beam line ([`alignment_line`]) or rigid links joined by quill shafts
 //! ([`quill_alignment_line`]).
 
-use super::line::{LineEvent, line_view};
+use super::line::{LineEvent, grounded_unsupported, line_view};
 use super::{SpecChain, SpecChainError, torsional_chain};
 use crate::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
 use crate::fe::Material;
@@ -59,6 +59,7 @@ pub fn alignment_line(
                 line.weights.push((n.clone(), gx(*x), m * line.gravity))
             }
             LineEvent::Held(_) => {}
+            LineEvent::Grounded(n, _) => return Err(grounded_unsupported(n, "the alignment")),
         }
     }
     Ok(line)

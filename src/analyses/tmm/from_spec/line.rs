@@ -2,7 +2,7 @@
 //! transfer-matrix chain ([`line_chain`]).
 
 use super::{SpecChain, SpecChainError};
-use crate::analyses::tmm::{Boundary, Chain, Field, Motion, Point};
+use crate::analyses::tmm::{Boundary, Chain, Field, Motion, Point, Spring};
 use crate::spec::*;
 
 /// Does any element other than flexible body `line`'s interfaces connect `body`?
@@ -48,6 +48,9 @@ pub(super) enum LineEvent {
     /// an interface to a body that belongs to the rest of the train: the line alone is
     /// held in torsion there (the convention of `driveline::reference::shaft_line::add_supports`)
     Held(String),
+    /// an interface to `ground`: the line is clamped there (connection fixed, `None`), or
+    /// held by a bushing to ground (its torsional stiffness and damping, N m/rad, N m s/rad)
+    Grounded(String, Option<(f64, f64)>),
 }
 
 /// A flexible body's beam line, read for the 1D analyses: the segments (station from, to,
@@ -104,14 +107,27 @@ pub(super) fn line_view<'a>(
         ));
     }
     for i in &f.interfaces {
-        if connected_elsewhere(spec, &i.body, &f.name) {
+        if i.body == GROUND {
+            // a clamped end (or a bushing to ground): not a body to lump
+            let torsion = match &i.connection {
+                InterfaceConnection::Fixed => None,
+                InterfaceConnection::Bushing { stiffness, damping } => {
+                    Some((stiffness[3], damping[3]))
+                }
+            };
+            events.push((i.station, LineEvent::Grounded(i.name.clone(), torsion)));
+        } else if connected_elsewhere(spec, &i.body, &f.name) {
             events.push((i.station, LineEvent::Held(i.name.clone())));
         } else {
             let b = spec
                 .bodies
                 .iter()
                 .find(|b| b.name == i.body)
-                .expect("validated reference");
+                .ok_or_else(|| SpecChainError::Unsupported {
+                    kind: "interface",
+                    name: i.name.clone(),
+                    why: format!("no body '{}' to attach to", i.body),
+                })?;
             let mp = spec.mass_properties(b)?;
             // inertia in the line's axes: the body's link frame rotated into the line frame
             let r = (f.origin.isometry().rotation.inverse() * b.pose.isometry().rotation)
@@ -161,6 +177,14 @@ pub fn line_chain(
         ));
     }
     let v = line_view(spec, name)?;
+    if motion == Motion::Bending
+        && let Some(n) = v.events.iter().find_map(|(_, e)| match e {
+            LineEvent::Grounded(n, _) => Some(n),
+            _ => None,
+        })
+    {
+        return Err(grounded_unsupported(n, "the bending chain"));
+    }
     let bad = |e: crate::fe::FeError| SpecChainError::Unsupported {
         kind: "flexible_body",
         name: name.into(),
@@ -220,6 +244,19 @@ pub fn line_chain(
     })
 }
 
+/// An interface to ground where a line-alone analysis cannot map it (`what`: which).
+pub(super) fn grounded_unsupported(interface: &str, what: &str) -> SpecChainError {
+    SpecChainError::Unsupported {
+        kind: "interface",
+        name: interface.into(),
+        why: format!(
+            "an interface to ground clamps the line; {what} of a line maps bearing \
+             supports, not a clamp (model the support with a <support>, or use the full \
+             model: driveline modes)"
+        ),
+    }
+}
+
 /// The section and material of a beam-line segment.
 fn segment_section(
     seg: &SegmentSpec,
@@ -261,6 +298,19 @@ impl LineStations {
                     chain.point(Point::Support { offset: 0.0 }).station(n)
                 } else {
                     chain.station(n)
+                }
+            }
+            LineEvent::Grounded(n, torsion) => {
+                // torsion only (the bending chain refuses a clamp before emitting)
+                self.stations.push(n.clone());
+                match torsion {
+                    None => {
+                        self.held.push(n.clone());
+                        chain.point(Point::Support { offset: 0.0 }).station(n)
+                    }
+                    Some((k, c)) => chain
+                        .point(Point::Ground(Spring::damped(*k, *c)))
+                        .station(n),
                 }
             }
             LineEvent::Lumped(n, m, jp, jd) => {
