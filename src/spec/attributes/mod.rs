@@ -29,14 +29,14 @@
 //!     MassSpec::Inertial(InertialSpec::new(10.0, [0.5, 0.25, 0.25])),
 //! ));
 //! spec.bearings.push(BearingSpec {
-//!     name: "GB1".into(), parent: "ground".into(), child: "shaft".into(),
+//!     name: "front_bearing".into(), parent: "ground".into(), child: "shaft".into(),
 //!     origin: Pose::default(), radial_stiffness: 1e9, axial_stiffness: 1e8,
 //!     radial_damping: 0.0, axial_damping: 0.0, tilt_stiffness: 0.0, tilt_damping: 0.0,
 //! });
-//! spec.set_attribute("GB1", "radial_stiffness", 2e9)?;
+//! spec.set_attribute("front_bearing", "radial_stiffness", 2e9)?;
 //! assert_eq!(spec.bearings[0].radial_stiffness, 2e9);
 //! // the element's rule: a bearing's radial stiffness must be > 0
-//! let err = spec.set_attribute("GB1", "radial_stiffness", 0.0).unwrap_err();
+//! let err = spec.set_attribute("front_bearing", "radial_stiffness", 0.0).unwrap_err();
 //! assert!(err.to_string().contains("radial_stiffness must be > 0"));
 //! # Ok::<(), SpecError>(())
 //! ```
