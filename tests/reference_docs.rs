@@ -1474,9 +1474,9 @@ fn text_of(path: &Path) -> Option<String> {
     String::from_utf8(bytes).ok()
 }
 
-/// Positions in `line` where `needle` starts a path: `../shared` anywhere; an absolute
-/// directory (`/tmp/` ...) where its slash is not part of a longer relative path (not
-/// preceded by a name character: `target/tmp/` and URLs are not machine paths).
+/// Positions in `line` where `needle` starts a path: the relative one (`NEEDLES[0]`)
+/// anywhere; an absolute directory where its slash is not part of a longer relative path (not
+/// preceded by a name character: sub-directories of `target` and URLs are not machine paths).
 fn path_hits(line: &str, needle: &str) -> bool {
     line.match_indices(needle).any(|(i, _)| {
         needle.starts_with("..")
@@ -1489,8 +1489,15 @@ fn path_hits(line: &str, needle: &str) -> bool {
 
 #[test]
 fn no_paths_outside_repository() {
-    const NEEDLES: [&str; 5] = ["../shared", "/work/", "/home/", "/root/", "/tmp/"];
-    const SKIP: [&str; 2] = ["Cargo.lock", "tests/reference_docs.rs"];
+    // spelled in pieces, so that this file names no such path itself
+    const NEEDLES: [&str; 5] = [
+        concat!("..", "/shared"),
+        concat!("/", "work/"),
+        concat!("/", "home/"),
+        concat!("/", "root/"),
+        concat!("/", "tmp/"),
+    ];
+    const SKIP: [&str; 1] = ["Cargo.lock"];
     let root = root();
     let mut found = Vec::new();
     let files = tracked_files();

@@ -130,10 +130,16 @@ pub fn quill_alignment_line(spec: &ModelSpec) -> Result<QuillLine, SpecChainErro
         let m: f64 = bodies
             .iter()
             .map(|b| {
-                let body = spec.bodies.iter().find(|x| &x.name == b).expect("a body");
-                spec.mass_properties(body).map(|mp| mp.mass)
+                let body = spec.bodies.iter().find(|x| &x.name == b).ok_or_else(|| {
+                    SpecChainError::Unsupported {
+                        kind: "station",
+                        name: b.clone(),
+                        why: "names no body of the scenario".into(),
+                    }
+                })?;
+                Ok::<f64, SpecChainError>(spec.mass_properties(body)?.mass)
             })
-            .sum::<Result<f64, _>>()?;
+            .sum::<Result<f64, SpecChainError>>()?;
         let extra = m - placed.tube[s];
         if extra != 0.0 {
             line.weights
