@@ -137,23 +137,12 @@ pub fn import_system(
     g: Option<&Path>,
     dof_map: impl AsRef<Path>,
 ) -> FeResult<FeSystem> {
-    let (k, m, d) = (k.as_ref(), m.as_ref(), dof_map.as_ref());
-    let t = read_set(k, m, g, d)?;
-    exchange::import_system(
-        Source {
-            text: &t.k,
-            label: k,
-        },
-        Source {
-            text: &t.m,
-            label: m,
-        },
-        g.zip(t.g.as_deref())
-            .map(|(label, text)| Source { text, label }),
-        Source {
-            text: &t.dofs,
-            label: d,
-        },
+    import_with(
+        k.as_ref(),
+        m.as_ref(),
+        g,
+        dof_map.as_ref(),
+        exchange::import_system,
     )
 }
 
@@ -164,22 +153,30 @@ pub fn import_reduced(
     g: Option<&Path>,
     dof_map: impl AsRef<Path>,
 ) -> FeResult<ReducedModel> {
-    let (k, m, d) = (k.as_ref(), m.as_ref(), dof_map.as_ref());
+    import_with(
+        k.as_ref(),
+        m.as_ref(),
+        g,
+        dof_map.as_ref(),
+        exchange::import_reduced,
+    )
+}
+
+/// Reads the set of files and hands their texts, labelled by path, to `import`.
+fn import_with<T>(
+    k: &Path,
+    m: &Path,
+    g: Option<&Path>,
+    d: &Path,
+    import: impl FnOnce(Source, Source, Option<Source>, Source) -> FeResult<T>,
+) -> FeResult<T> {
     let t = read_set(k, m, g, d)?;
-    exchange::import_reduced(
-        Source {
-            text: &t.k,
-            label: k,
-        },
-        Source {
-            text: &t.m,
-            label: m,
-        },
+    let source = |text, label| Source { text, label };
+    import(
+        source(&t.k, k),
+        source(&t.m, m),
         g.zip(t.g.as_deref())
-            .map(|(label, text)| Source { text, label }),
-        Source {
-            text: &t.dofs,
-            label: d,
-        },
+            .map(|(label, text)| source(text, label)),
+        source(&t.dofs, d),
     )
 }
