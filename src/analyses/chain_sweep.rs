@@ -19,7 +19,7 @@ use crate::analyses::study::{self, Shard, ShardRun, Study, StudyError};
 use crate::analyses::tmm::from_spec::{self, SpecChain, SpecChainError};
 use crate::analyses::tmm::{
     C64, FreeVibration, FreeVibrationOptions, Item, Point, ResponseOptions, TmmError,
-    forced_response, free_vibration,
+    band_for_modes, forced_response, free_vibration,
 };
 use crate::spec::{CouplingKindSpec, ModelSpec, SpecError};
 use serde::{Deserialize, Serialize};
@@ -311,20 +311,34 @@ fn chain_for(
     Ok((c, j))
 }
 
-/// Free vibration of `c` up to a band holding at least `n` natural frequencies (widened
-/// 4x at a time from 100 Hz to 1 MHz), with mode shapes: the one search of the `tmm`
-/// command and the sweeps, so that both report the same frequencies.
+/// Free vibration of `c` up to a band holding at least `n` natural frequencies, with mode
+/// shapes: the one search of the `tmm` command and the sweeps, so that both report the
+/// same frequencies. The band is widened 4x at a time from 100 Hz to 1 MHz until the
+/// checking FE model holds `n` eigenvalues, then cut down to the FE model's `n`-th
+/// eigenvalue plus 5 % ([`band_for_modes`]): the root search and its FE cross-check then
+/// cover the modes reported (and those within the margin), not every mode below the first
+/// band tried (a 218 m, 62 mm line has 179 bending modes below 100 Hz).
 pub fn first_modes(c: &SpecChain, n: usize) -> Result<FreeVibration, ChainSweepError> {
+    let search = |top: f64| {
+        let mut o = FreeVibrationOptions::up_to(top);
+        o.mode_shapes = true;
+        free_vibration(&c.chain, &o)
+    };
     let mut f_max = 100.0;
     loop {
-        let mut o = FreeVibrationOptions::up_to(f_max);
-        o.mode_shapes = true;
-        let fv = free_vibration(&c.chain, &o)?;
-        let found = fv.frequencies_hz().len();
-        if found >= n {
-            return Ok(fv);
+        if let Some(top) = band_for_modes(&c.chain, n, f_max)? {
+            let fv = search(top)?;
+            if fv.frequencies_hz().len() >= n {
+                return Ok(fv);
+            }
+            // the cut band's own count placed a root above it: the whole band
+            let fv = search(f_max)?;
+            if fv.frequencies_hz().len() >= n {
+                return Ok(fv);
+            }
         }
         if f_max >= 1e6 {
+            let found = search(f_max)?.frequencies_hz().len();
             return Err(ChainSweepError::TooFewModes { found });
         }
         f_max *= 4.0;

@@ -270,6 +270,14 @@ pub enum Point {
         /// prescribed displacement (m, rad); only loads a forced or static solution
         offset: f64,
     },
+    /// Rigid clamp (bending): the deflection is held at `offset` (m) and the slope at 0,
+    /// with unknown force and moment reactions; a clamp to ground at a station that is not
+    /// an end of the line. In axial or torsional chains it holds the displacement, as
+    /// [`Point::Support`] does.
+    Clamp {
+        /// prescribed deflection (m); only loads a forced or static solution
+        offset: f64,
+    },
     /// No transmission at all: both sides free (a fluid coupling in bending, as in the couplings
     /// paper).
     Separation,

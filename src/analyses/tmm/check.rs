@@ -182,6 +182,11 @@ impl Asm {
                 cur[1] = next;
             }
             Point::Support { .. } => self.fix(cur[0]),
+            Point::Clamp { .. } => {
+                for &d in cur.iter() {
+                    self.fix(d);
+                }
+            }
             Point::Separation => *cur = self.node(),
             Point::Force(_) | Point::Moment(_) => {}
         }

@@ -60,7 +60,9 @@ pub use error::{Bound, ItemPath, ItemProblem, OptionProblem, TmmError};
 pub use response::{
     Response, ResponseOptions, StationKind, StationState, determinant, forced_response, mode_shape,
 };
-pub use search::{FreeVibration, FreeVibrationOptions, RootCheck, TmmMode, free_vibration};
+pub use search::{
+    FreeVibration, FreeVibrationOptions, RootCheck, TmmMode, band_for_modes, free_vibration,
+};
 
 /// Complex scalar of the frequency-domain analyses.
 pub type C64 = nalgebra::Complex<f64>;

@@ -304,6 +304,47 @@ pub fn free_vibration(
     })
 }
 
+/// The top of a band `(0, f]` that holds the first `n` natural frequencies of `chain`
+/// (rigid-body modes excluded), from the Sturm count of the checking FE model meshed for
+/// `f_max_hz`; `None` when the FE model has fewer than `n` eigenvalues below `f_max_hz`.
+///
+/// The FE eigenvalues are Rayleigh-Ritz upper bounds of the chain's, so below the FE
+/// model's `n`-th eigenvalue the chain has at least `n` roots; the band returned is that
+/// eigenvalue (found by bisection on the count, to 0.1 %) plus 5 %, so that a search of it
+/// (and its FE cross-check) covers the modes asked for and few more, however many the
+/// chain has below `f_max_hz` (a long thin line has hundreds below 100 Hz).
+pub fn band_for_modes(chain: &Chain, n: usize, f_max_hz: f64) -> Result<Option<f64>, TmmError> {
+    chain.validate()?;
+    if !(f_max_hz.is_finite() && f_max_hz > 0.0) {
+        return Err(TmmError::InvalidOptions(OptionProblem::Band {
+            f_min_hz: 0.0,
+            f_max_hz,
+        }));
+    }
+    let model = CheckModel::new(chain, f_max_hz * 1.05, 1.0)?;
+    // elastic eigenvalues below g, rigid-body modes counted below 1e-4 g as in
+    // `free_vibration` of the band (0, g]
+    let elastic_below = |g: f64| -> Result<usize, TmmError> {
+        Ok(model
+            .count_below(g)?
+            .saturating_sub(model.count_below(1e-4 * g)?))
+    };
+    if elastic_below(f_max_hz)? < n {
+        return Ok(None);
+    }
+    // geometric bisection for the smallest g holding n eigenvalues
+    let (mut lo, mut hi) = (1e-6 * f_max_hz, f_max_hz);
+    while hi / lo > 1.001 {
+        let mid = (lo * hi).sqrt();
+        if elastic_below(mid)? >= n {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(Some((hi * 1.05).min(f_max_hz)))
+}
+
 /// The FE counts against the roots: below each interval end (`f_lo`, the midpoints
 /// between roots, `f_max`), and the first interval holding more FE eigenvalues than roots.
 struct Comparison {

@@ -113,7 +113,9 @@ impl Point {
                 }
                 need(bending, "a moment release")
             }
-            Point::Support { offset } => finite(offset.is_finite(), "support offset"),
+            Point::Support { offset } | Point::Clamp { offset } => {
+                finite(offset.is_finite(), "support offset")
+            }
             Point::Separation => Ok(()),
             Point::Force(f) => finite(f.re.is_finite() && f.im.is_finite(), "force"),
             Point::Moment(f) => {

@@ -110,7 +110,8 @@ impl Prop {
     fn point(&mut self, p: &Point, item: usize, x: f64) {
         let w2 = self.omega * self.omega;
         let bending = self.motion == Motion::Bending;
-        let support = matches!(p, Point::Support { .. });
+        // a clamp's force reaction is reported with the supports' (its moment is not)
+        let support = matches!(p, Point::Support { .. } | Point::Clamp { .. });
         self.record(item, StationKind::BeforePoint, None, support, x);
         let (disp, force) = (0usize, self.dim - 1);
         match *p {
@@ -170,18 +171,26 @@ impl Prop {
                 }
             }
             Point::Hinge(None) => self.pure_hinge(),
-            Point::Support { offset } => {
-                let col = self.new_unknown();
+            Point::Support { offset } => self.point_support(offset),
+            Point::Clamp { offset } if bending => {
+                // w = offset with a force reaction (V+ = V- + R), theta = 0 with a moment
+                // reaction (M+ = M- + C): two new unknowns, two conditions
+                let (cf, cm) = (self.new_unknown(), self.new_unknown());
                 let n = self.n;
                 let loads = self.loads;
                 let t = self.top();
-                let mut c: Vec<C64> = t.row(disp).iter().copied().collect();
+                let mut w: Vec<C64> = t.row(0).iter().copied().collect();
                 if loads {
-                    c[n] -= C64::new(offset, 0.0);
+                    w[n] -= C64::new(offset, 0.0);
                 }
-                // bending V+ = V- + R; axial/torsion N+ = N- - R
-                t[(force, col)] += if bending { one() } else { -one() };
-                self.constrain(&c);
+                let theta: Vec<C64> = t.row(1).iter().copied().collect();
+                t[(3, cf)] += one();
+                t[(2, cm)] += one();
+                self.constrain_rows(vec![w, theta]);
+            }
+            Point::Clamp { offset } => {
+                // axial / torsion: the displacement held, as a support
+                self.point_support(offset);
             }
             Point::Separation => self.separate(),
             Point::Force(f) => {
@@ -200,6 +209,23 @@ impl Prop {
             }
         }
         self.record(item, StationKind::AfterPoint, None, support, x);
+    }
+
+    /// A rigid support: the displacement held at `offset`, an unknown reaction.
+    fn point_support(&mut self, offset: f64) {
+        let bending = self.motion == Motion::Bending;
+        let (disp, force) = (0usize, self.dim - 1);
+        let col = self.new_unknown();
+        let n = self.n;
+        let loads = self.loads;
+        let t = self.top();
+        let mut c: Vec<C64> = t.row(disp).iter().copied().collect();
+        if loads {
+            c[n] -= C64::new(offset, 0.0);
+        }
+        // bending V+ = V- + R; axial/torsion N+ = N- - R
+        t[(force, col)] += if bending { one() } else { -one() };
+        self.constrain(&c);
     }
 
     fn pure_hinge(&mut self) {
