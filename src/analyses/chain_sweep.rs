@@ -317,11 +317,15 @@ fn chain_for(
 /// checking FE model holds `n` eigenvalues, then cut down to the FE model's `n`-th
 /// eigenvalue plus 5 % ([`band_for_modes`]): the root search and its FE cross-check then
 /// cover the modes reported (and those within the margin), not every mode below the first
-/// band tried (a 218 m, 62 mm line has 179 bending modes below 100 Hz).
+/// band tried (a 218 m, 62 mm line has 179 bending modes below 100 Hz). The shapes of a
+/// flexible body's line are sampled at every node of its FE mesh
+/// ([`from_spec::LineAxis::node_spacing`]).
 pub fn first_modes(c: &SpecChain, n: usize) -> Result<FreeVibration, ChainSweepError> {
     let search = |top: f64| {
         let mut o = FreeVibrationOptions::up_to(top);
         o.mode_shapes = true;
+        // a line's shapes at every node of its FE mesh
+        o.sample_spacing = c.axis.as_ref().map(|a| a.node_spacing);
         free_vibration(&c.chain, &o)
     };
     let mut f_max = 100.0;

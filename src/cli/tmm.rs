@@ -12,8 +12,8 @@
 
 use super::{CliError, print_json};
 use driveline::analyses::chain_sweep::first_modes;
-use driveline::analyses::tmm::from_spec::{SpecChain, SpecChainError};
-use driveline::analyses::tmm::{Motion, from_spec};
+use driveline::analyses::tmm::from_spec::{LineAxis, SpecChain, SpecChainError, StationRole};
+use driveline::analyses::tmm::{Motion, StationKind, TmmMode, from_spec};
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use serde_json::json;
@@ -89,28 +89,7 @@ pub fn execute(a: &TmmArgs) -> Result<(), CliError> {
         .filter(|m| m.frequency_hz > 0.0)
         .take(a.modes)
         .collect();
-    // shapes: the displacement (angle or deflection) at every named station, largest 1
-    let shapes: Vec<Vec<f64>> = elastic
-        .iter()
-        .map(|m| {
-            let v: Vec<f64> = c
-                .stations
-                .iter()
-                .map(|s| {
-                    m.shape
-                        .as_ref()
-                        .and_then(|r| r.at(s))
-                        .map_or(0.0, |st| st[0].re)
-                })
-                .collect();
-            let big = v
-                .iter()
-                .fold(0.0f64, |b, x| if x.abs() > b.abs() { *x } else { b });
-            v.iter()
-                .map(|x| if big != 0.0 { x / big } else { 0.0 })
-                .collect()
-        })
-        .collect();
+    let shapes: Vec<Shape> = elastic.iter().map(|m| Shape::of(&c, m)).collect();
     let motion_name = if motion == Motion::Bending {
         "bending"
     } else {
@@ -128,17 +107,32 @@ pub fn execute(a: &TmmArgs) -> Result<(), CliError> {
             &shapes,
         )?;
     }
+    let stations_json: Vec<serde_json::Value> = c
+        .stations
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut v = json!({
+                "name": s,
+                "bodies": c.bodies.get(i),
+                "inertia_kg_m2": c.inertias.get(i),
+            });
+            if let Some(m) = c.masses.get(i) {
+                v["mass_kg"] = json!(m);
+            }
+            if let Some(x) = c.axis.as_ref().and_then(|ax| ax.station_x.get(i)) {
+                v["x_m"] = json!(x);
+            }
+            v
+        })
+        .collect();
     if a.json {
         return print_json(&json!({
             "scenario": sc.spec.name,
             "file": sc.file,
             "line": a.line,
             "motion": motion_name,
-            "stations": c.stations.iter().enumerate().map(|(i, s)| json!({
-                "name": s,
-                "bodies": c.bodies.get(i),
-                "inertia_kg_m2": c.inertias.get(i),
-            })).collect::<Vec<_>>(),
+            "stations": stations_json,
             "held": c.held,
             "springs": c.springs.iter().map(|(n, k, d)| json!({
                 "elements": n, "stiffness_nm_per_rad": k, "damping_nms_per_rad": d,
@@ -148,7 +142,9 @@ pub fn execute(a: &TmmArgs) -> Result<(), CliError> {
                 "index": i + 1,
                 "frequency_hz": m.frequency_hz,
                 "multiplicity": m.multiplicity,
-                "shape": s,
+                "shape": s.at_stations,
+                "largest_at": s.largest_at,
+                "line_shape": s.line.as_ref().map(|(x, w)| json!({"x_m": x, "displacement": w})),
             })).collect::<Vec<_>>(),
             "check": check,
             "evaluations": fv.evaluations,
@@ -181,16 +177,121 @@ pub fn execute(a: &TmmArgs) -> Result<(), CliError> {
     }
     println!("{:>4}  {:>16}  largest at", "mode", "frequency Hz");
     for (i, (m, s)) in elastic.iter().zip(&shapes).enumerate() {
-        let at = s
-            .iter()
-            .position(|v| *v == 1.0)
-            .map_or("-", |j| c.stations[j].as_str());
-        println!("{:>4}  {:>16.6}  {at}", i + 1, m.frequency_hz);
+        println!("{:>4}  {:>16.6}  {}", i + 1, m.frequency_hz, s.largest_at);
     }
     Ok(())
 }
 
-fn write_out(dir: &PathBuf, c: &SpecChain, f: &[f64], shapes: &[Vec<f64>]) -> Result<(), CliError> {
+/// A mode's shape: the displacement (angle or deflection) at every named station and,
+/// for a flexible body's line, along it at every FE node (global X, m), normalised so
+/// that the largest displacement is 1, and where that largest displacement is.
+struct Shape {
+    at_stations: Vec<f64>,
+    /// `(global X m, displacement)` along a line
+    line: Option<(Vec<f64>, Vec<f64>)>,
+    largest_at: String,
+}
+
+impl Shape {
+    fn of(c: &SpecChain, m: &TmmMode) -> Self {
+        let Some(r) = m.shape.as_ref() else {
+            return Self {
+                at_stations: Vec::new(),
+                line: None,
+                largest_at: "no shape computed".into(),
+            };
+        };
+        let stations: Vec<f64> = c
+            .stations
+            .iter()
+            .map(|s| r.at(s).map_or(0.0, |st| st[0].re))
+            .collect();
+        // the samples along the main chain: its start and every field step
+        let samples: Vec<(f64, f64)> = r
+            .stations
+            .iter()
+            .filter(|st| {
+                st.branch.is_empty()
+                    && matches!(
+                        st.kind,
+                        StationKind::Start | StationKind::InField | StationKind::FieldEnd
+                    )
+            })
+            .map(|st| (st.x, st.re[0]))
+            .collect();
+        let signed_max = |v: &mut dyn Iterator<Item = f64>| {
+            v.fold(0.0f64, |b, x| if x.abs() > b.abs() { x } else { b })
+        };
+        let Some(axis) = c.axis.as_ref() else {
+            let big = signed_max(&mut stations.iter().copied());
+            let at = stations
+                .iter()
+                .position(|v| *v == big && big != 0.0)
+                .map_or("-".to_string(), |j| format!("station {}", c.stations[j]));
+            return Self {
+                at_stations: stations.iter().map(|v| scale(*v, big)).collect(),
+                line: None,
+                largest_at: at,
+            };
+        };
+        let big = signed_max(&mut samples.iter().map(|p| p.1));
+        let largest_at = samples
+            .iter()
+            .find(|p| p.1 == big && big != 0.0)
+            .map_or("-".to_string(), |p| {
+                locate(axis, &c.stations, axis.global_x(p.0))
+            });
+        Self {
+            at_stations: stations.iter().map(|v| scale(*v, big)).collect(),
+            line: Some((
+                samples.iter().map(|p| axis.global_x(p.0)).collect(),
+                samples.iter().map(|p| scale(p.1, big)).collect(),
+            )),
+            largest_at,
+        }
+    }
+}
+
+fn scale(v: f64, big: f64) -> f64 {
+    if big != 0.0 { v / big } else { 0.0 }
+}
+
+/// Where global X `x` lies on a line: at a station (within 1 mm), or in the span between
+/// the supports (bearings, clamps) on either side, or on an overhang beyond the last one.
+fn locate(axis: &LineAxis, stations: &[String], x: f64) -> String {
+    let near = axis.station_x.iter().position(|sx| (sx - x).abs() <= 1e-3);
+    if let Some(j) = near {
+        return format!("{} (X = {:.3} m)", stations[j], axis.station_x[j]);
+    }
+    // order along the line
+    let along = |gx: f64| (gx - axis.x_start) * axis.direction;
+    let s = along(x);
+    let supports = (0..stations.len()).filter(|&j| {
+        matches!(
+            axis.station_kinds[j],
+            StationRole::Support | StationRole::Grounded
+        )
+    });
+    let (mut before, mut after): (Option<usize>, Option<usize>) = (None, None);
+    for j in supports {
+        let sj = along(axis.station_x[j]);
+        if sj < s && before.is_none_or(|b| along(axis.station_x[b]) < sj) {
+            before = Some(j);
+        }
+        if sj > s && after.is_none_or(|a| along(axis.station_x[a]) > sj) {
+            after = Some(j);
+        }
+    }
+    let place = match (before, after) {
+        (Some(b), Some(a)) => format!("span {}-{}", stations[b], stations[a]),
+        (Some(b), None) => format!("overhang beyond {}", stations[b]),
+        (None, Some(a)) => format!("overhang before {}", stations[a]),
+        (None, None) => "the unsupported line".to_string(),
+    };
+    format!("{place} (X = {x:.3} m)")
+}
+
+fn write_out(dir: &PathBuf, c: &SpecChain, f: &[f64], shapes: &[Shape]) -> Result<(), CliError> {
     let err = |e: std::io::Error| CliError::Output(format!("{}: {e}", dir.display()));
     std::fs::create_dir_all(dir).map_err(err)?;
     let mut csv = String::from("mode,frequency_hz");
@@ -200,27 +301,73 @@ fn write_out(dir: &PathBuf, c: &SpecChain, f: &[f64], shapes: &[Vec<f64>]) -> Re
     csv.push('\n');
     for (i, (fi, s)) in f.iter().zip(shapes).enumerate() {
         csv += &format!("{},{fi:e}", i + 1);
-        for v in s {
+        for v in &s.at_stations {
             csv += &format!(",{v:e}");
         }
         csv.push('\n');
     }
     driveline::io::atomic::write_atomic(&dir.join("modes.csv"), csv.as_bytes()).map_err(err)?;
-    let x: Vec<f64> = (0..c.stations.len()).map(|i| i as f64).collect();
+    let pl = |e: driveline::io::plot::PlotError| CliError::Output(e.to_string());
+    let Some(axis) = c.axis.as_ref() else {
+        // the rigid bodies' torsional chain: one value per station
+        let x: Vec<f64> = (0..c.stations.len()).map(|i| i as f64).collect();
+        let mut chart = Chart::new(
+            "mode shapes (transfer matrices)",
+            "station index (chain order)",
+            "normalised displacement",
+        );
+        for (i, (fi, s)) in f.iter().zip(shapes).enumerate() {
+            chart = chart.series(Series::new(
+                format!("mode {} {fi:.2} Hz", i + 1),
+                x.clone(),
+                s.at_stations.clone(),
+            ));
+        }
+        chart.write(&dir.join("mode_shapes")).map_err(pl)?;
+        return Ok(());
+    };
+    // a line: every FE node, one column per mode
+    let mut csv = String::from("x_m");
+    for i in 0..shapes.len() {
+        csv += &format!(",mode_{}", i + 1);
+    }
+    csv.push('\n');
+    if let Some((x0, _)) = shapes.first().and_then(|s| s.line.as_ref()) {
+        for (k, x) in x0.iter().enumerate() {
+            csv += &format!("{x:e}");
+            for s in shapes {
+                let v = s.line.as_ref().and_then(|(_, w)| w.get(k)).copied();
+                csv += &v.map_or(",".to_string(), |v| format!(",{v:e}"));
+            }
+            csv.push('\n');
+        }
+    }
+    driveline::io::atomic::write_atomic(&dir.join("mode_lines.csv"), csv.as_bytes())
+        .map_err(err)?;
     let mut chart = Chart::new(
-        "mode shapes (transfer matrices)",
-        "station index",
+        "mode shapes along the line (transfer matrices)",
+        "axial position X (m)",
         "normalised displacement",
     );
     for (i, (fi, s)) in f.iter().zip(shapes).enumerate() {
-        chart = chart.series(Series::new(
-            format!("mode {} {fi:.2} Hz", i + 1),
-            x.clone(),
-            s.clone(),
-        ));
+        if let Some((x, w)) = &s.line {
+            chart = chart.series(Series::new(
+                format!("mode {} {fi:.2} Hz", i + 1),
+                x.clone(),
+                w.clone(),
+            ));
+        }
     }
-    chart
-        .write(&dir.join("mode_shapes"))
-        .map_err(|e| CliError::Output(e.to_string()))?;
+    let (sx, sy): (Vec<f64>, Vec<f64>) = axis
+        .station_kinds
+        .iter()
+        .zip(&axis.station_x)
+        .filter(|(k, _)| matches!(k, StationRole::Support | StationRole::Grounded))
+        .map(|(_, x)| (*x, 0.0))
+        .unzip();
+    if !sx.is_empty() {
+        chart = chart.series(Series::new("supports", sx, sy).as_points());
+    }
+    chart.write(&dir.join("mode_shapes")).map_err(pl)?;
     Ok(())
 }

@@ -56,6 +56,7 @@ impl ShaftLine {
                     let b = &self.bearings[i];
                     c = c.station(&format!("bearing:{}", b.name));
                     c = match b.stiffness {
+                        None if b.clamped => c.point(Point::Clamp { offset: offsets[i] }),
                         None => c.point(Point::Support { offset: offsets[i] }),
                         Some(k) => c
                             .point(Point::Ground(Spring::new(k)))

@@ -59,6 +59,12 @@ pub enum LineProblem {
         /// its stiffness (N/m)
         stiffness: f64,
     },
+    /// A clamped bearing also has a stiffness (a clamp is rigid).
+    #[error("bearing '{name}': a clamp is rigid; it cannot also have a stiffness")]
+    ClampStiffness {
+        /// the bearing
+        name: String,
+    },
     /// A coupling lies outside the line.
     #[error("coupling '{name}' at x = {x} lies outside the line")]
     CouplingOutside {

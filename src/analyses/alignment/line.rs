@@ -19,6 +19,10 @@ pub struct Bearing {
     pub thermal_rise: [f64; 2],
     /// radial stiffness (N/m); `None` is rigid
     pub stiffness: Option<f64>,
+    /// a clamp (a built-in end, e.g. a flexible body's interface fixed to ground): the
+    /// slope is held at zero as well as the deflection at the offset; rigid
+    #[serde(default)]
+    pub clamped: bool,
 }
 
 impl Bearing {
@@ -30,6 +34,15 @@ impl Bearing {
             cold_offset: [0.0; 2],
             thermal_rise: [0.0; 2],
             stiffness: None,
+            clamped: false,
+        }
+    }
+
+    /// A rigid clamp at `x` (deflection and slope held), no offsets.
+    pub fn clamp(name: &str, x: f64) -> Self {
+        Self {
+            clamped: true,
+            ..Self::rigid(name, x)
         }
     }
 }
@@ -192,6 +205,9 @@ impl ShaftLine {
                 .any(|v| !v.is_finite())
             {
                 return bad(LineProblem::BearingOffsets { name: name() });
+            }
+            if b.clamped && b.stiffness.is_some() {
+                return bad(LineProblem::ClampStiffness { name: name() });
             }
             if let Some(k) = b.stiffness
                 && !(k.is_finite() && k > 0.0)

@@ -52,14 +52,20 @@ pub fn alignment_line(
     for s in &v.segments {
         line.segment(gx(s.x_end), s.outer_diameter, s.inner_diameter);
     }
+    // the deflection line at every FE node of the body's mesh
+    line.sample_spacing = Some(super::line_node_spacing(&v.segments));
     for (x, e) in &v.events {
         match e {
             LineEvent::Support(n) => line.bearings.push(Bearing::rigid(n, gx(*x))),
             LineEvent::Lumped(n, m, _, _) => {
                 line.weights.push((n.clone(), gx(*x), m * line.gravity))
             }
-            LineEvent::Held(_) => {}
-            LineEvent::Grounded(n, _) => return Err(grounded_unsupported(n, "the alignment")),
+            // no lateral load, but a field end, as in the FE mesh (a node there)
+            LineEvent::Held(n) => line.weights.push((n.clone(), gx(*x), 0.0)),
+            LineEvent::Grounded(n, None) => line.bearings.push(Bearing::clamp(n, gx(*x))),
+            LineEvent::Grounded(n, Some(_)) => {
+                return Err(grounded_unsupported(n, "the alignment"));
+            }
         }
     }
     Ok(line)

@@ -1,7 +1,7 @@
 //! A flexible body's beam line read for the 1D analyses ([`line_view`]) and its
 //! transfer-matrix chain ([`line_chain`]).
 
-use super::{SpecChain, SpecChainError};
+use super::{LineAxis, SpecChain, SpecChainError, StationRole};
 use crate::analyses::tmm::{Boundary, Chain, Field, Motion, Point, Spring};
 use crate::spec::*;
 
@@ -49,9 +49,13 @@ pub(super) enum LineEvent {
     /// held in torsion there (the convention of `driveline::reference::shaft_line::add_supports`)
     Held(String),
     /// an interface to `ground`: the line is clamped there (connection fixed, `None`), or
-    /// held by a bushing to ground (its torsional stiffness and damping, N m/rad, N m s/rad)
-    Grounded(String, Option<(f64, f64)>),
+    /// held by a bushing to ground (its diagonal stiffness and damping in the line's axes,
+    /// `[x, y, z, rx, ry, rz]`, N/m, N m/rad and N s/m, N m s/rad)
+    Grounded(String, Option<GroundBushing>),
 }
+
+/// A bushing from a line's interface to ground: diagonal stiffness and damping.
+pub(super) type GroundBushing = ([f64; 6], [f64; 6]);
 
 /// A flexible body's beam line, read for the 1D analyses: the segments (station from, to,
 /// outer, inner, material) and the events at stations, sorted.
@@ -109,13 +113,11 @@ pub(super) fn line_view<'a>(
     for i in &f.interfaces {
         if i.body == GROUND {
             // a clamped end (or a bushing to ground): not a body to lump
-            let torsion = match &i.connection {
+            let bushing = match &i.connection {
                 InterfaceConnection::Fixed => None,
-                InterfaceConnection::Bushing { stiffness, damping } => {
-                    Some((stiffness[3], damping[3]))
-                }
+                InterfaceConnection::Bushing { stiffness, damping } => Some((*stiffness, *damping)),
             };
-            events.push((i.station, LineEvent::Grounded(i.name.clone(), torsion)));
+            events.push((i.station, LineEvent::Grounded(i.name.clone(), bushing)));
         } else if connected_elsewhere(spec, &i.body, &f.name) {
             events.push((i.station, LineEvent::Held(i.name.clone())));
         } else {
@@ -177,13 +179,20 @@ pub fn line_chain(
         ));
     }
     let v = line_view(spec, name)?;
-    if motion == Motion::Bending
-        && let Some(n) = v.events.iter().find_map(|(_, e)| match e {
-            LineEvent::Grounded(n, _) => Some(n),
-            _ => None,
-        })
-    {
-        return Err(grounded_unsupported(n, "the bending chain"));
+    if motion == Motion::Bending {
+        for (_, e) in &v.events {
+            if let LineEvent::Grounded(n, Some((k, c))) = e
+                && (k[1] != k[2] || k[4] != k[5] || c[1] != c[2] || c[4] != c[5])
+            {
+                return Err(SpecChainError::Unsupported {
+                    kind: "interface",
+                    name: n.clone(),
+                    why: "a bushing to ground with different y and z (or ry and rz) \
+                          stiffness or damping: one bending plane does not describe both"
+                        .into(),
+                });
+            }
+        }
     }
     let bad = |e: crate::fe::FeError| SpecChainError::Unsupported {
         kind: "flexible_body",
@@ -195,7 +204,10 @@ pub fn line_chain(
         motion,
         stations: Vec::new(),
         inertias: Vec::new(),
+        masses: Vec::new(),
         held: Vec::new(),
+        x: Vec::new(),
+        roles: Vec::new(),
     };
     let mut ev = v.events.iter().peekable();
     let eps = 1e-9;
@@ -205,7 +217,7 @@ pub fn line_chain(
         loop {
             while let Some((x, e)) = ev.peek() {
                 if *x <= s + eps * (1.0 + s.abs()) {
-                    chain = st.emit(chain, e);
+                    chain = st.emit(chain, *x, e);
                     ev.next();
                 } else {
                     break;
@@ -231,28 +243,60 @@ pub fn line_chain(
             }
         }
     }
-    for (_, e) in ev {
-        chain = st.emit(chain, e);
+    for (x, e) in ev {
+        chain = st.emit(chain, *x, e);
     }
+    let iso = v.flex.origin.isometry();
+    let gx = |s: f64| (iso * nalgebra::Point3::new(s, 0.0, 0.0)).x;
+    let x0 = v.segments[0].x_start;
+    let axis = LineAxis {
+        x_start: gx(x0),
+        direction: if gx(x0 + 1.0) >= gx(x0) { 1.0 } else { -1.0 },
+        station_x: st.x.iter().map(|&x| gx(x)).collect(),
+        station_kinds: st.roles,
+        node_spacing: line_node_spacing(&v.segments),
+    };
     Ok(SpecChain {
         chain: chain.end(Boundary::Free),
         stations: st.stations,
         bodies: Vec::new(),
         inertias: st.inertias,
+        masses: if motion == Motion::Bending {
+            st.masses
+        } else {
+            Vec::new()
+        },
+        axis: Some(axis),
         held: st.held,
         springs: Vec::new(),
     })
 }
 
-/// An interface to ground where a line-alone analysis cannot map it (`what`: which).
+/// The sample spacing (m) that puts a response point on every node of a beam line's FE
+/// mesh: the mesh divides each interval between its breakpoints (segment ends, interfaces,
+/// supports, point masses: the chain's field ends) into the fewest equal elements not
+/// longer than the smallest `max_element_length` (`crate::fe::ShaftLineSpec::mesh`); a
+/// field of length `L` sampled at this spacing gets `ceil(L / h)` equal steps, the same
+/// count (the factor matches the mesh's round-off guard).
+pub fn line_node_spacing(segments: &[&SegmentSpec]) -> f64 {
+    segments
+        .iter()
+        .map(|s| s.max_element_length)
+        .fold(f64::INFINITY, f64::min)
+        * (1.0 + 1e-12)
+}
+
+/// An interface to ground that a line-alone analysis cannot map (`what`: which): a
+/// bushing to ground in the alignment (its line has rigid or radial-spring bearings and
+/// clamps, no rotational spring).
 pub(super) fn grounded_unsupported(interface: &str, what: &str) -> SpecChainError {
     SpecChainError::Unsupported {
         kind: "interface",
         name: interface.into(),
         why: format!(
-            "an interface to ground clamps the line; {what} of a line maps bearing \
-             supports, not a clamp (model the support with a <support>, or use the full \
-             model: driveline modes)"
+            "a bushing from the line to ground: {what} of a line maps bearing supports and \
+             clamps (connection=\"fixed\"), not a spring with a rotational stiffness (model \
+             the support with a <support>, or use the full model: driveline modes)"
         ),
     }
 }
@@ -275,24 +319,38 @@ struct LineStations {
     motion: Motion,
     stations: Vec<String>,
     inertias: Vec<f64>,
+    masses: Vec<f64>,
     held: Vec<String>,
+    /// station along the line (m)
+    x: Vec<f64>,
+    roles: Vec<StationRole>,
 }
 
 impl LineStations {
-    /// Appends the points and the named station of an event.
-    fn emit(&mut self, chain: Chain, e: &LineEvent) -> Chain {
+    /// A named station at `x`, with its lumped mass and inertia (0 without).
+    fn name(&mut self, n: &str, x: f64, role: StationRole, mass: f64, inertia: f64) {
+        self.stations.push(n.to_string());
+        self.x.push(x);
+        self.roles.push(role);
+        self.masses.push(mass);
+        self.inertias.push(inertia);
+    }
+
+    /// Appends the points and the named station of an event at `x`.
+    fn emit(&mut self, chain: Chain, x: f64, e: &LineEvent) -> Chain {
         let motion = self.motion;
+        let bending = motion == Motion::Bending;
         match e {
             LineEvent::Support(n) => {
-                self.stations.push(n.clone());
-                if motion == Motion::Bending {
+                self.name(n, x, StationRole::Support, 0.0, 0.0);
+                if bending {
                     chain.point(Point::Support { offset: 0.0 }).station(n)
                 } else {
                     chain.station(n)
                 }
             }
             LineEvent::Held(n) => {
-                self.stations.push(n.clone());
+                self.name(n, x, StationRole::Interface, 0.0, 0.0);
                 if motion == Motion::Torsional {
                     self.held.push(n.clone());
                     chain.point(Point::Support { offset: 0.0 }).station(n)
@@ -300,30 +358,35 @@ impl LineStations {
                     chain.station(n)
                 }
             }
-            LineEvent::Grounded(n, torsion) => {
-                // torsion only (the bending chain refuses a clamp before emitting)
-                self.stations.push(n.clone());
-                match torsion {
-                    None => {
+            LineEvent::Grounded(n, bushing) => {
+                self.name(n, x, StationRole::Grounded, 0.0, 0.0);
+                match (bushing, bending) {
+                    (None, _) => {
+                        // a clamp: the angle held in torsion; deflection and slope held in
+                        // bending (at an end this is the clamped boundary)
                         self.held.push(n.clone());
-                        chain.point(Point::Support { offset: 0.0 }).station(n)
+                        chain.point(Point::Clamp { offset: 0.0 }).station(n)
                     }
-                    Some((k, c)) => chain
-                        .point(Point::Ground(Spring::damped(*k, *c)))
+                    (Some((k, c)), false) => chain
+                        .point(Point::Ground(Spring::damped(k[3], c[3])))
+                        .station(n),
+                    // isotropic (checked): the y translation and rz rotation of the plane
+                    (Some((k, c)), true) => chain
+                        .point(Point::Ground(Spring::damped(k[1], c[1])))
+                        .point(Point::GroundRotation(Spring::damped(k[5], c[5])))
                         .station(n),
                 }
             }
             LineEvent::Lumped(n, m, jp, jd) => {
-                self.stations.push(n.clone());
-                if motion == Motion::Torsional {
-                    self.inertias.push(*jp);
-                    chain.point(Point::Inertia(*jp)).station(n)
-                } else {
-                    self.inertias.push(*jd);
+                if bending {
+                    self.name(n, x, StationRole::Lumped, *m, *jd);
                     chain
                         .point(Point::Mass(*m))
                         .point(Point::Inertia(*jd))
                         .station(n)
+                } else {
+                    self.name(n, x, StationRole::Lumped, *m, *jp);
+                    chain.point(Point::Inertia(*jp)).station(n)
                 }
             }
         }

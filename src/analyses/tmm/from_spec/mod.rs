@@ -42,7 +42,7 @@ mod line;
 mod torsional;
 
 pub use alignment::{QuillLine, STANDARD_GRAVITY, alignment_line, quill_alignment_line};
-pub use line::line_chain;
+pub use line::{line_chain, line_node_spacing};
 pub use torsional::torsional_chain;
 
 use super::Chain;
@@ -79,10 +79,56 @@ pub struct SpecChain {
     pub stations: Vec<String>,
     /// Bodies of each station.
     pub bodies: Vec<Vec<String>>,
-    /// Polar inertia of each station (kg m^2).
+    /// Lumped inertia at each station (kg m^2), in station order: polar in torsion,
+    /// diametral in a bending chain; 0 at a station without one (a support).
     pub inertias: Vec<f64>,
+    /// Lumped mass at each station of a line's bending chain (kg; 0 without one); empty
+    /// for torsional chains.
+    pub masses: Vec<f64>,
+    /// Where the stations sit along the shaft and how to sample it, for a flexible body's
+    /// line; `None` for the torsional chain of rigid bodies.
+    pub axis: Option<LineAxis>,
     /// Stations whose angle is held (prescribed speed or fixed to ground).
     pub held: Vec<String>,
     /// The springs between consecutive stations: `(element names, k N m/rad, c N m s/rad)`.
     pub springs: Vec<(Vec<String>, f64, f64)>,
+}
+
+/// The axis of a flexible body's line chain: positions along the chain (m from its start,
+/// the `x` of a [`Response`](crate::analyses::tmm::Response)) mapped to global X, the
+/// stations' global X, and the sample spacing that puts a response point on every node of
+/// the body's FE mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineAxis {
+    /// global X of the start of the chain (m)
+    pub x_start: f64,
+    /// +1 if the line runs towards +X, -1 towards -X
+    pub direction: f64,
+    /// global X of each station, in station order (m)
+    pub station_x: Vec<f64>,
+    /// what each station is, in station order
+    pub station_kinds: Vec<StationRole>,
+    /// sample spacing (m) for [`ResponseOptions::sample_spacing`](crate::analyses::tmm::ResponseOptions):
+    /// the FE mesh's element length, so that every FE node is a response point
+    pub node_spacing: f64,
+}
+
+impl LineAxis {
+    /// Global X (m) of a position along the chain (m from its start).
+    pub fn global_x(&self, s: f64) -> f64 {
+        self.x_start + self.direction * s
+    }
+}
+
+/// What a station of a line chain is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StationRole {
+    /// a lateral support (bearing)
+    Support,
+    /// a lumped mass or a body hung only on the line
+    Lumped,
+    /// an interface to a body of the rest of the train
+    Interface,
+    /// an interface to ground (a clamp or a bushing to ground)
+    Grounded,
 }

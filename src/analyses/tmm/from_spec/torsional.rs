@@ -370,6 +370,8 @@ impl<'a> Stations<'a> {
                 .map(|&s| bodies[s][0].clone())
                 .collect(),
             inertias: path.iter().map(|&s| self.inertia[s]).collect(),
+            masses: Vec::new(),
+            axis: None,
             bodies: path.iter().map(|&s| bodies[s].clone()).collect(),
             springs,
             stations,

@@ -50,7 +50,10 @@ impl Prop {
         let alpha = (b.mass_per_length * w * w / b.ei).sqrt().sqrt();
         let mut nsub = (alpha * b.length).ceil().max(1.0) as usize;
         if let Some(h) = self.spacing {
-            nsub = nsub.max((b.length / h).ceil() as usize);
+            // a multiple of the sample count, so that every sample point (an FE node of
+            // the line, `from_spec::line_node_spacing`) is a recorded station
+            let m = (b.length / h).ceil().max(1.0) as usize;
+            nsub = nsub.div_ceil(m) * m;
         }
         let l = b.length / nsub as f64;
         let eb = b.shear_stiffness.is_none() && b.rotary_inertia_per_length == 0.0;
