@@ -13,7 +13,7 @@
 
 use super::tmm::chain_error;
 use super::{CliError, print_json};
-use driveline::analyses::alignment::{AlignmentReport, Condition, PlaneSolution};
+use driveline::analyses::alignment::{AlignmentReport, Condition, LinePoint, PlaneSolution};
 use driveline::analyses::tmm::from_spec;
 use driveline::analyses::tmm::from_spec::SpecChainError;
 use driveline::io::plot::{Chart, Series};
@@ -171,13 +171,26 @@ pub fn execute(a: &AlignArgs) -> Result<(), CliError> {
         "",
         total * 1e-3
     );
-    let (wmax, mmax) = r.vertical.line.iter().fold((0.0f64, 0.0f64), |(w, m), p| {
-        (w.max(p.deflection.abs()), m.max(p.moment.abs()))
-    });
+    // over the deflection line, which has a point at every FE node of a beam line
+    let largest = |f: fn(&LinePoint) -> f64| {
+        r.vertical
+            .line
+            .iter()
+            .fold((0.0f64, f64::NAN), |(v, x), p| {
+                if f(p).abs() > v {
+                    (f(p).abs(), p.x)
+                } else {
+                    (v, x)
+                }
+            })
+    };
+    let ((wmax, wx), (mmax, mx)) = (largest(|p| p.deflection), largest(|p| p.moment));
     println!(
-        "largest deflection {:.4} mm, largest bending moment {:.4} kN m",
+        "largest deflection {:.4} mm at X = {:.3} m, largest bending moment {:.4} kN m at X = {:.3} m",
         wmax * 1e3,
-        mmax * 1e-3
+        wx,
+        mmax * 1e-3,
+        mx
     );
     println!(
         "influence coefficients dR_i/d offset_j (kN/mm), rows and columns {}",

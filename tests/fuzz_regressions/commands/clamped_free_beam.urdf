@@ -4,8 +4,9 @@
      (exit 101) at `expect("validated reference")` in src/analyses/tmm/from_spec/line.rs. Now the torsional
      chain holds the angle at the clamp: first mode 216.66 Hz, the closed form of a
      clamped shaft with a tip inertia (beta tan beta = J_shaft / J_tip, beta = 0.849,
-     f = beta sqrt(G / rho) / (2 pi L)); bending and alignment refuse the clamp with a
-     located error. -->
+     f = beta sqrt(G / rho) / (2 pi L)). Bending and alignment clamp the line there
+     (deflection and slope held): first bending mode 7.0245 Hz; the clamp carries the
+     whole weight, 351.46 N. -->
 <robot name="clamped_free_beam">
   <analysis step="1e-4" rho_inf="0.9" end_time="0.002" output_interval="0"/>
   <link name="tip">
