@@ -480,3 +480,31 @@ fn long_thin_line_first_modes_match_an_independent_fe_model() {
     assert!(worst < 1e-6, "{t:?} vs {fe_f:?}");
     eprintln!("long thin line: first {n} TMM vs FE, largest relative difference {worst:.2e}");
 }
+
+#[test]
+fn two_rigid_holds_at_one_station_are_a_located_error() {
+    // a clamp and a bearing at the same station: the reaction split is undetermined, the
+    // boundary matrix singular at every frequency (the alignment printed 1e32 kN/mm)
+    let sc = scenario(
+        "",
+        2.0,
+        0.05,
+        0.1,
+        r#"<interface name="clamp" station="0" link="ground" connection="fixed"/>
+    <support name="S0" station="0" type="lateral"/>
+    <support name="S1" station="1" type="lateral"/>
+    <support name="S1b" station="1" type="lateral"/>"#,
+    );
+    for e in [
+        line_chain(&sc.spec, "beam", Motion::Bending).unwrap_err(),
+        driveline::analyses::tmm::from_spec::alignment_line(&sc.spec, "beam").unwrap_err(),
+    ] {
+        let m = e.to_string();
+        assert!(
+            m.contains("'clamp'") && m.contains("already held by 'S0'"),
+            "{m}"
+        );
+    }
+    // in torsion a bearing holds nothing: the chain is built
+    assert!(line_chain(&sc.spec, "beam", Motion::Torsional).is_ok());
+}

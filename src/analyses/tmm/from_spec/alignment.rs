@@ -2,7 +2,7 @@
 //! a flexible body's beam line ([`alignment_line`]) or rigid links joined by quill shafts
 //! ([`quill_alignment_line`]).
 
-use super::line::{LineEvent, grounded_unsupported, line_view};
+use super::line::{LineEvent, grounded_unsupported, line_view, one_hold_per_station};
 use super::{SpecChain, SpecChainError, torsional_chain};
 use crate::analyses::alignment::{Bearing, Coupling, CouplingKind, ShaftLine};
 use crate::fe::Material;
@@ -24,6 +24,7 @@ pub fn alignment_line(
     name: &str,
 ) -> Result<crate::analyses::alignment::ShaftLine, SpecChainError> {
     let v = line_view(spec, name)?;
+    one_hold_per_station(&v, true)?;
     let iso = v.flex.origin.isometry();
     let gx = |s: f64| (iso * nalgebra::Point3::new(s, 0.0, 0.0)).x;
     let first = v.segments[0];

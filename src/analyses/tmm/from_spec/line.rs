@@ -179,6 +179,7 @@ pub fn line_chain(
         ));
     }
     let v = line_view(spec, name)?;
+    one_hold_per_station(&v, motion == Motion::Bending)?;
     if motion == Motion::Bending {
         for (_, e) in &v.events {
             if let LineEvent::Grounded(n, Some((k, c))) = e
@@ -270,6 +271,35 @@ pub fn line_chain(
         held: st.held,
         springs: Vec::new(),
     })
+}
+
+/// Two rigid holds at one station (two supports, a support and a clamp, two clamps; only
+/// clamps count when `lateral` is false, in torsion) leave the split of the reaction
+/// between them undetermined: the boundary matrix is singular at every frequency. A
+/// located error names the second.
+pub(super) fn one_hold_per_station(v: &LineView<'_>, lateral: bool) -> Result<(), SpecChainError> {
+    let mut last: Option<(f64, &str)> = None;
+    for (x, e) in &v.events {
+        let (kind, n) = match e {
+            LineEvent::Support(n) if lateral => ("support", n),
+            LineEvent::Grounded(n, None) => ("interface", n),
+            _ => continue,
+        };
+        if let Some((y, m)) = last
+            && (x - y).abs() <= 1e-9 * (1.0 + x.abs())
+        {
+            return Err(SpecChainError::Unsupported {
+                kind,
+                name: n.clone(),
+                why: format!(
+                    "station {x} m is already held by '{m}': two rigid holds at one station \
+                     leave the split of the reaction between them undetermined (keep one)"
+                ),
+            });
+        }
+        last = Some((*x, n));
+    }
+    Ok(())
 }
 
 /// The sample spacing (m) that puts a response point on every node of a beam line's FE
