@@ -7,8 +7,10 @@
 //! springs and couplings as in-line springs, prescribed speeds holding the angle; the UUV
 //! shaft, the torsional-chain benchmark). With `--line NAME` the beam line of flexible body
 //! `NAME` alone ([`from_spec::line_chain`], the reference shaft line in `hard_mounted`),
-//! torsional or bending. Anything else (gear meshes, branches) fails with a message naming
-//! the element.
+//! torsional or bending: its mode shapes are sampled at every node of the body's FE mesh,
+//! charted against axial position X (m) with the supports marked, and the place of each
+//! mode's largest amplitude is named (a station, or the span between two supports).
+//! Anything else (gear meshes, branches) fails with a message naming the element.
 
 use super::{CliError, print_json};
 use driveline::analyses::chain_sweep::first_modes;

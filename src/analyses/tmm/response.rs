@@ -115,7 +115,10 @@ pub fn determinant(chain: &Chain, frequency_hz: f64) -> Result<C64, TmmError> {
 /// Options of [`forced_response`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct ResponseOptions {
-    /// largest spacing of the reported states inside fields (m); `None`: field ends only
+    /// largest spacing of the reported states inside fields (m): a field of length `L` is
+    /// stepped in a multiple of `ceil(L / h)` equal steps (more only where a bending field
+    /// needs finer steps), so every point `L k / ceil(L / h)` is reported; `None`: field
+    /// ends only
     pub sample_spacing: Option<f64>,
 }
 

@@ -16,9 +16,14 @@ pub const STANDARD_GRAVITY: f64 = 9.81;
 /// `name`'s beam line: its segments at their global X stations (one material), its supports
 /// as rigid bearings with zero offsets, its point masses and the bodies attached only to it
 /// (a propeller) as weights; interfaces to the rest of the train carry no lateral load (the
-/// line-alone convention, as in [`line_chain`](super::line_chain)). Gravity is the scenario's magnitude, or
-/// [`STANDARD_GRAVITY`] when the scenario has none. For the reference gearbox scenarios
-/// this is [`crate::reference::shaft_line::alignment_line`].
+/// line-alone convention, as in [`line_chain`](super::line_chain)), but their stations are
+/// points of the line; an interface fixed to `ground` is a clamp
+/// ([`Bearing::clamp`]: deflection and slope held), one through a bushing is refused.
+/// The line is sampled at every node of the body's FE mesh
+/// ([`line_node_spacing`](super::line_node_spacing)), so its largest deflection is the
+/// mesh's. Gravity is the scenario's magnitude, or [`STANDARD_GRAVITY`] when the scenario
+/// has none. For the reference gearbox scenarios this is
+/// [`crate::reference::shaft_line::alignment_line`].
 pub fn alignment_line(
     spec: &ModelSpec,
     name: &str,

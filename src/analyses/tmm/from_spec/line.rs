@@ -155,8 +155,16 @@ pub(super) fn line_view<'a>(
 /// bending), point masses and the bodies attached only to it (a propeller) lumped at their
 /// stations, its supports as rigid lateral supports in bending, and in torsion the angle
 /// held at interfaces to bodies of the rest of the train (the line-alone convention of
-/// [`crate::reference::shaft_line::add_supports`]: "the gearbox holds the spin angle"). Both ends
-/// are otherwise free.
+/// [`crate::reference::shaft_line::add_supports`]: "the gearbox holds the spin angle").
+/// An interface to `ground` clamps the line ([`Point::Clamp`]: the angle held in torsion,
+/// deflection and slope in bending; at an end this is the clamped end condition), or, with
+/// a bushing, adds its springs to ground (`rx` in torsion; `y` and `rz` in bending, which
+/// must equal `z` and `ry`). Two rigid holds at one station are refused (the reaction split
+/// would be undetermined). The ends are otherwise free.
+///
+/// The result lists every station in order with its lumped inertia (and mass in bending; 0
+/// where there is none) and a [`LineAxis`]: the stations' global X and the sample spacing
+/// that puts a response point on every node of the body's FE mesh.
 ///
 /// ```
 /// use driveline::analyses::tmm::from_spec::line_chain;
