@@ -100,6 +100,13 @@ pub(super) fn line_view<'a>(
             why: "an imported FE model has no beam-line description to map".into(),
         });
     };
+    if segments.is_empty() {
+        return Err(SpecChainError::Unsupported {
+            kind: "flexible_body",
+            name: f.name.clone(),
+            why: "a beam line without segments".into(),
+        });
+    }
     let mut events: Vec<(f64, LineEvent)> = Vec::new();
     for s in &f.supports {
         events.push((s.station, LineEvent::Support(s.name.clone())));
