@@ -10,9 +10,12 @@ use super::campbell::parse_range;
 use super::modes::linear_model;
 use super::{CliError, print_json};
 use driveline::elements::loads::LoadFrame;
-use driveline::io::plot::{Chart, Series};
+use driveline::io::plot::{Chart, Series, log10_or_gap};
 use driveline::io::scenario::Scenario;
 use driveline::solvers::frequency_response::{FrfOptions, HarmonicLoad, Response, linear_grid};
+use driveline::solvers::linearize::LinearModel;
+use driveline::solvers::modal::{ModalMethod, ModalOptions};
+use serde::Serialize;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -93,6 +96,70 @@ fn response(s: &str) -> Result<Response, CliError> {
     )
 }
 
+/// An unstable mode of the operating point.
+#[derive(Serialize, Debug)]
+struct UnstableMode {
+    /// Damped frequency (Hz).
+    frequency_hz: f64,
+    /// Damping ratio (negative).
+    damping_ratio: f64,
+    /// Growth rate `Re s` (1/s).
+    growth_rate_per_s: f64,
+    /// Dominant motion.
+    motion_kind: String,
+}
+
+/// Whether the response is a steady response: every mode of the operating point decays.
+#[derive(Serialize, Debug)]
+struct Stability {
+    /// `true` when no mode grows: the harmonic response is what the train settles to.
+    steady: bool,
+    /// The growing modes, least stable first.
+    unstable_modes: Vec<UnstableMode>,
+    /// The warning printed (absent when steady).
+    warning: Option<String>,
+}
+
+/// The damped modes of `lin`: an unstable one makes the harmonic solution a particular
+/// solution only (the free motion grows on top of it), not the steady response.
+fn operating_point_stability(file: &str, lin: &LinearModel) -> Result<Stability, CliError> {
+    let set = ModalOptions {
+        method: ModalMethod::Damped,
+        energies: false,
+        ..ModalOptions::default()
+    }
+    .modes(lin)
+    .map_err(|e| CliError::Solve(format!("{file}: modes of the operating point: {e}")))?;
+    let mut unstable: Vec<UnstableMode> = set
+        .modes
+        .iter()
+        .filter(|m| m.unstable)
+        .map(|m| UnstableMode {
+            frequency_hz: m.frequency_hz,
+            damping_ratio: m.damping_ratio,
+            growth_rate_per_s: m.eigenvalue.re,
+            motion_kind: format!("{:?}", m.motion_kind),
+        })
+        .collect();
+    unstable.sort_by(|a, b| b.growth_rate_per_s.total_cmp(&a.growth_rate_per_s));
+    let warning = unstable.first().map(|m| {
+        format!(
+            "the operating point is unstable ({} growing mode{}; the fastest: {:.4} Hz, {}, zeta {:.4}, growth rate {:.4e} 1/s): this is the forced solution about an unstable state, not a steady response",
+            unstable.len(),
+            if unstable.len() == 1 { "" } else { "s" },
+            m.frequency_hz,
+            m.motion_kind,
+            m.damping_ratio,
+            m.growth_rate_per_s
+        )
+    });
+    Ok(Stability {
+        steady: unstable.is_empty(),
+        unstable_modes: unstable,
+        warning,
+    })
+}
+
 /// Run `frf`.
 pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
     let (from, to, n) = parse_range("--hz", &a.hz)?;
@@ -125,6 +192,7 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
             names.join(", ")
         )));
     }
+    let stability = operating_point_stability(&sc.file, &lin)?;
     let freqs = linear_grid(from, to, n);
     let t0 = std::time::Instant::now();
     let r = FrfOptions::default()
@@ -166,13 +234,23 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
                 ylabel,
             );
             for c in &r.responses {
-                let y = if phase {
-                    c.phase_deg.clone()
-                } else {
-                    // a log scale: resonances span decades
-                    c.magnitude.iter().map(|m| m.max(1e-300).log10()).collect()
+                // an exactly zero curve has no logarithm and no phase: it is named in the
+                // legend, not drawn at a floor value
+                let label = match c.zero {
+                    Some(_) => format!("{} (zero, not drawn)", c.name),
+                    None => c.name.clone(),
                 };
-                chart = chart.series(Series::new(c.name.clone(), r.frequencies_hz.clone(), y));
+                let y = if phase {
+                    c.values
+                        .iter()
+                        .zip(&c.phase_deg)
+                        .map(|(v, p)| if v.norm() > 0.0 { *p } else { f64::NAN })
+                        .collect()
+                } else {
+                    // a log scale: resonances span decades; zeros are gaps
+                    log10_or_gap(&c.magnitude)
+                };
+                chart = chart.series(Series::new(label, r.frequencies_hz.clone(), y));
             }
             let stem = dir.join(stem);
             files.extend(
@@ -188,6 +266,7 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
             "file": sc.file,
             "input": a.input,
             "frequency_response": r,
+            "stability": stability,
             "timing": {"wall_s": wall},
             "files": files,
         }));
@@ -200,7 +279,14 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
         n,
         wall * 1e3
     );
+    if let Some(u) = &stability.warning {
+        println!("warning: {u}");
+    }
     for c in &r.responses {
+        if let Some(z) = c.zero {
+            println!("  {:<30} {}", c.name, z.describe());
+            continue;
+        }
         let (i, m) = c
             .magnitude
             .iter()

@@ -57,6 +57,8 @@ pub struct Series {
     pub y: Vec<f64>,
     /// Draw markers instead of a line (for scattered points such as critical speeds).
     pub points: bool,
+    /// Write the label on the chart at the series' last point too (order lines).
+    pub end_label: bool,
 }
 
 impl Series {
@@ -67,6 +69,7 @@ impl Series {
             x,
             y,
             points: false,
+            end_label: false,
         }
     }
 
@@ -75,7 +78,33 @@ impl Series {
         self.points = true;
         self
     }
+
+    /// Also write the label next to the series' last finite point.
+    pub fn labelled_at_end(mut self) -> Self {
+        self.end_label = true;
+        self
+    }
 }
+
+/// `log10` of each value for a logarithmic ordinate; a value that is not positive (or not
+/// finite) has no logarithm and becomes a gap (NaN, not drawn) instead of a floor value
+/// that would stretch the axis.
+pub fn log10_or_gap(v: &[f64]) -> Vec<f64> {
+    v.iter()
+        .map(|m| {
+            if *m > 0.0 && m.is_finite() {
+                m.log10()
+            } else {
+                f64::NAN
+            }
+        })
+        .collect()
+}
+
+/// Width of the legend panel right of the plot area (px): the legend never covers data.
+const LEGEND_WIDTH: u32 = 300;
+/// Height of one legend row (px).
+const LEGEND_ROW: i32 = 20;
 
 /// A 2D chart with a caption, axis labels and any number of series.
 #[derive(Debug, Clone)]
@@ -185,12 +214,34 @@ impl Chart {
         };
         let (x_span, y_span) = (x_range.end - x_range.start, y_range.end - y_range.start);
         root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(root)
+        // one legend entry (and one colour) per distinct label, in first-use order
+        let mut labels: Vec<&str> = Vec::new();
+        for s in &self.series {
+            if !s.label.is_empty() && !labels.contains(&s.label.as_str()) {
+                labels.push(&s.label);
+            }
+        }
+        let colour_of = |s: &Series, i: usize| {
+            let k = labels
+                .iter()
+                .position(|l| *l == s.label)
+                .unwrap_or(labels.len() + i);
+            Palette99::pick(k).to_rgba()
+        };
+        let with_legend = self.series.len() > 1 || !labels.is_empty();
+        let (w, _) = root.dim_in_pixel();
+        let (plot_area, legend_area) = if with_legend {
+            let (a, b) = root.split_horizontally(w.saturating_sub(LEGEND_WIDTH));
+            (a, Some(b))
+        } else {
+            (root.clone(), None)
+        };
+        let mut chart = ChartBuilder::on(&plot_area)
             .caption(&self.title, ("sans-serif", 26))
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(96)
-            .build_cartesian_2d(x_range, y_range)
+            .build_cartesian_2d(x_range.clone(), y_range.clone())
             .map_err(err)?;
         chart
             .configure_mesh()
@@ -203,36 +254,111 @@ impl Chart {
             .draw()
             .map_err(err)?;
         for (i, s) in self.series.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            let data: Vec<(f64, f64)> =
-                s.x.iter()
-                    .zip(&s.y)
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .map(|(x, y)| (*x, *y))
-                    .collect();
-            let anno = if s.points {
+            let color = colour_of(s, i);
+            let finite = |x: &f64, y: &f64| x.is_finite() && y.is_finite();
+            if s.points {
+                let data = s.x.iter().zip(&s.y).filter(|(x, y)| finite(x, y));
                 chart
-                    .draw_series(data.iter().map(|p| Circle::new(*p, 3, color.filled())))
-                    .map_err(err)?
+                    .draw_series(data.map(|(x, y)| Circle::new((*x, *y), 4, color.filled())))
+                    .map_err(err)?;
             } else {
-                chart
-                    .draw_series(LineSeries::new(data, color.stroke_width(2)))
-                    .map_err(err)?
-            };
-            anno.label(s.label.clone()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
+                // a gap (non-finite value) breaks the line instead of bridging it
+                let mut run: Vec<(f64, f64)> = Vec::new();
+                for (x, y) in s.x.iter().zip(&s.y).chain([(&f64::NAN, &f64::NAN)]) {
+                    if finite(x, y) {
+                        run.push((*x, *y));
+                    } else if !run.is_empty() {
+                        if run.len() == 1 {
+                            chart
+                                .draw_series([Circle::new(run[0], 2, color.filled())])
+                                .map_err(err)?;
+                        } else {
+                            chart
+                                .draw_series(LineSeries::new(
+                                    std::mem::take(&mut run),
+                                    color.stroke_width(2),
+                                ))
+                                .map_err(err)?;
+                        }
+                        run.clear();
+                    }
+                }
+            }
+            if s.end_label {
+                let last =
+                    s.x.iter()
+                        .zip(&s.y)
+                        .rev()
+                        .find(|(x, y)| finite(x, y) && x_range.contains(x) && y_range.contains(y));
+                if let Some((x, y)) = last {
+                    let (px, py) = chart.backend_coord(&(*x, *y));
+                    let style = TextStyle::from(("sans-serif", 15).into_font()).color(&color);
+                    // above and left of the end point: inside the plot area, which ends there
+                    let text_w = 8 * s.label.chars().count() as i32;
+                    let px = (px - text_w - 4).max(0);
+                    plot_area
+                        .draw(&Text::new(s.label.clone(), (px, py - 18), style))
+                        .map_err(err)?;
+                }
+            }
         }
-        if self.series.len() > 1 || self.series.iter().any(|s| !s.label.is_empty()) {
-            chart
-                .configure_series_labels()
-                .label_font(("sans-serif", 16))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(err)?;
+        if let Some(area) = legend_area {
+            self.draw_legend(&area, &labels, |l| {
+                let k = labels.iter().position(|x| *x == l).unwrap_or(0);
+                let points = self.series.iter().any(|s| s.label == l && s.points);
+                (Palette99::pick(k).to_rgba(), points)
+            })
+            .map_err(err)?;
         }
         root.present().map_err(err)
+    }
+
+    /// The legend panel: one row per label from the top; rows that do not fit are counted
+    /// in a last row.
+    fn draw_legend<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, plotters::coord::Shift>,
+        labels: &[&str],
+        style_of: impl Fn(&str) -> (RGBAColor, bool),
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let (_, h) = area.dim_in_pixel();
+        let top = 60;
+        let fit = ((h as i32 - top - 16) / LEGEND_ROW).max(1) as usize;
+        let shown = if labels.len() > fit {
+            fit - 1
+        } else {
+            labels.len()
+        };
+        let font = ("sans-serif", 14).into_font();
+        for (r, l) in labels.iter().take(shown).enumerate() {
+            let y = top + r as i32 * LEGEND_ROW;
+            let (c, points) = style_of(l);
+            if points {
+                area.draw(&Circle::new((14, y), 4, c.filled()))?;
+            } else {
+                area.draw(&PathElement::new(vec![(4, y), (24, y)], c.stroke_width(2)))?;
+            }
+            // labels longer than the panel are cut (the full names are in the data files)
+            let text: String = if l.chars().count() > 36 {
+                l.chars().take(35).chain(['…']).collect()
+            } else {
+                l.to_string()
+            };
+            area.draw(&Text::new(
+                text,
+                (30, y - 8),
+                TextStyle::from(font.clone()).color(&BLACK),
+            ))?;
+        }
+        if shown < labels.len() {
+            let y = top + shown as i32 * LEGEND_ROW;
+            area.draw(&Text::new(
+                format!("… and {} more", labels.len() - shown),
+                (30, y - 8),
+                TextStyle::from(font).color(&BLACK),
+            ))?;
+        }
+        Ok(())
     }
 }
 

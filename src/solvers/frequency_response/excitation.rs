@@ -88,16 +88,41 @@ pub fn load_vector(
     Ok(f)
 }
 
-/// Gradients `(name, g_q, g_v)` of a response.
+/// A response as a linear functional of the perturbation:
+/// `y = g_q . dq + g_v . dv + g_l . dlambda`.
+pub(super) struct Gradient {
+    /// The response's name.
+    pub(super) name: String,
+    /// Position gradient (DOF space).
+    pub(super) gq: Vec<f64>,
+    /// Velocity gradient (DOF space).
+    pub(super) gv: Vec<f64>,
+    /// Multiplier gradient (one per constraint equation): constraint reactions.
+    pub(super) gl: Vec<f64>,
+}
+
+impl Gradient {
+    /// Whether the response does not depend on the state at all to first order.
+    pub(super) fn is_zero(&self) -> bool {
+        self.gq
+            .iter()
+            .chain(&self.gv)
+            .chain(&self.gl)
+            .all(|g| *g == 0.0)
+    }
+}
+
+/// The gradients of a response.
 pub(super) fn response_gradient(
     model: &Model,
     lin: &LinearModel,
     r: &Response,
     opts: &FrfOptions,
-) -> Result<(String, Vec<f64>, Vec<f64>), LinearError> {
+) -> Result<Gradient, LinearError> {
     let n = lin.n_dof();
     let mut gq = vec![0.0; n];
     let mut gv = vec![0.0; n];
+    let mut gl = vec![0.0; lin.n_constraints()];
     let name = match r {
         Response::Dof { node, dof } => {
             let i = lin.dof_index(node, *dof)?;
@@ -117,11 +142,16 @@ pub(super) fn response_gradient(
             let is_disp = matches!(r, Response::Displacement { .. });
             marker_gradient(model, lin, marker, direction, frame, is_disp, &mut gq)?
         }
-        Response::ElementOutput { element, quantity } => {
-            element_gradient(model, lin, element, quantity, opts, &mut gq, &mut gv)?
-        }
+        Response::ElementOutput { element, quantity } => element_gradient(
+            model,
+            lin,
+            element,
+            quantity,
+            opts,
+            [&mut gq, &mut gv, &mut gl],
+        )?,
     };
-    Ok((name, gq, gv))
+    Ok(Gradient { name, gq, gv, gl })
 }
 
 /// The position gradient `gq` of a marker's displacement (`is_disp`) or rotation along
@@ -159,16 +189,17 @@ fn marker_gradient(
     ))
 }
 
-/// The gradients `gq`, `gv` of an element output by central differences on the element's
-/// DOFs; the response's name.
+/// The gradients `[gq, gv, gl]` of an element output by central differences on the
+/// element's DOFs and multipliers (a constraint's reaction is its multiplier: an output
+/// that depends on it alone, e.g. a rigid bearing's force, has `gq = gv = 0`); the
+/// response's name.
 fn element_gradient(
     model: &Model,
     lin: &LinearModel,
     element: &str,
     quantity: &str,
     opts: &FrfOptions,
-    gq: &mut [f64],
-    gv: &mut [f64],
+    [gq, gv, gl]: [&mut [f64]; 3],
 ) -> Result<String, LinearError> {
     let n = lin.n_dof();
     let id = model
@@ -213,7 +244,23 @@ fn element_gradient(
         vm.v[j] -= h;
         gv[j] = (value(&vp) - value(&vm)) / (2.0 * h);
     }
-    if gq.iter().chain(gv.iter()).any(|g| !g.is_finite()) {
+    // outputs are linear in the multipliers (reactions), so a unit step is exact; the
+    // element's multipliers are its local unknowns after its DOFs
+    for &j in &layout.global[layout.n_dof..layout.n_local()] {
+        let i = j - n;
+        let h = state.lambda[i].abs().max(1.0);
+        let mut lp = state.clone();
+        let mut lm = state.clone();
+        lp.lambda[i] += h;
+        lm.lambda[i] -= h;
+        gl[i] = (value(&lp) - value(&lm)) / (2.0 * h);
+    }
+    if gq
+        .iter()
+        .chain(gv.iter())
+        .chain(gl.iter())
+        .any(|g| !g.is_finite())
+    {
         return Err(LinearError::InvalidInput(format!(
             "output {element}.{quantity} is not differentiable at the reference state"
         )));

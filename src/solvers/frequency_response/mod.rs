@@ -45,13 +45,13 @@
 mod excitation;
 
 pub use excitation::load_vector;
-use excitation::response_gradient;
+use excitation::{Gradient, response_gradient};
 
 use crate::elements::loads::LoadFrame;
 use crate::model::Model;
 use crate::solvers::linearize::{LinearError, LinearModel};
 use crate::solvers::modal::complex_serde;
-use faer::linalg::solvers::Solve;
+use faer::linalg::solvers::{Solve, SolveLstsq};
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Mat, c64};
@@ -225,6 +225,32 @@ pub struct ResponseCurve {
     pub magnitude: Vec<f64>,
     /// `arg Y` (degrees, -180..180): lag of the response behind the load's cosine.
     pub phase_deg: Vec<f64>,
+    /// Why the response is exactly zero at every frequency, when it is (`None` otherwise).
+    pub zero: Option<ZeroResponse>,
+}
+
+/// Why a response curve is exactly zero.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ZeroResponse {
+    /// The output does not depend on positions, velocities or reactions to first order at
+    /// the reference: identically zero for any load.
+    NoStateDependence,
+    /// The output depends on the state, but the load does not move what it depends on
+    /// (every computed value is exactly 0, e.g. a load decoupled by symmetry).
+    NotExcited,
+}
+
+impl ZeroResponse {
+    /// A sentence for reports.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            Self::NoStateDependence => {
+                "identically zero: the output does not depend on the state to first order"
+            }
+            Self::NotExcited => "zero at every frequency: the load does not reach this output",
+        }
+    }
 }
 
 /// Frequency responses.
@@ -288,53 +314,65 @@ fn frequency_response(
         ));
     }
     let f = load_vector(model, lin, loads)?;
-    let grads: Vec<(String, Vec<f64>, Vec<f64>)> = responses
+    let grads: Vec<Gradient> = responses
         .iter()
         .map(|r| response_gradient(model, lin, r, opts))
         .collect::<Result<_, _>>()?;
-    // W^T g_v, so that Y = (g_q - W^T g_v + i w g_v) . Q
+    // W^T g_v, so that Y = (g_q - W^T g_v + i w g_v) . Q + g_l . L
     let wt: Vec<Vec<f64>> = grads
         .iter()
-        .map(|(_, _, gv)| {
-            let mut out = vec![0.0; gv.len()];
+        .map(|g| {
+            let mut out = vec![0.0; g.gv.len()];
             for b in lin.spin_blocks() {
                 let w = crate::math::rotation::skew(&b.omega);
                 for i in 0..3 {
                     for j in 0..3 {
-                        out[b.dof + j] += w[(i, j)] * gv[b.dof + i];
+                        out[b.dof + j] += w[(i, j)] * g.gv[b.dof + i];
                     }
                 }
             }
             out
         })
         .collect();
+    let need_reactions = grads.iter().any(|g| g.gl.iter().any(|x| *x != 0.0));
     let mut solver = match opts.method {
         FrfMethod::Sparse => Solver::sparse(lin)?,
-        FrfMethod::Dense => Solver::Dense,
+        FrfMethod::Dense => Solver::Dense(need_reactions.then(|| DenseReactions::new(lin))),
     };
     let mut curves: Vec<ResponseCurve> = grads
         .iter()
-        .map(|(name, _, _)| ResponseCurve {
-            name: name.clone(),
+        .map(|g| ResponseCurve {
+            name: g.name.clone(),
             values: Vec::with_capacity(frequencies_hz.len()),
             magnitude: Vec::with_capacity(frequencies_hz.len()),
             phase_deg: Vec::with_capacity(frequencies_hz.len()),
+            zero: g.is_zero().then(|| ZeroResponse::NoStateDependence),
         })
         .collect();
     for &fr in frequencies_hz {
         let w = 2.0 * PI * fr;
-        let q = solver.solve(lin, &f, w, fr)?;
-        for (c, ((_, gq, gv), wtg)) in curves.iter_mut().zip(grads.iter().zip(&wt)) {
+        let (q, l) = solver.solve(lin, &f, w, fr)?;
+        for (c, (g, wtg)) in curves.iter_mut().zip(grads.iter().zip(&wt)) {
             let mut y = C64::new(0.0, 0.0);
             for i in 0..q.len() {
-                let g = C64::new(gq[i] - wtg[i], w * gv[i]);
-                if g.re != 0.0 || g.im != 0.0 {
-                    y += g * q[i];
+                let gi = C64::new(g.gq[i] - wtg[i], w * g.gv[i]);
+                if gi.re != 0.0 || gi.im != 0.0 {
+                    y += gi * q[i];
+                }
+            }
+            for (gl, li) in g.gl.iter().zip(&l) {
+                if *gl != 0.0 {
+                    y += *li * *gl;
                 }
             }
             c.values.push(y);
             c.magnitude.push(y.norm());
             c.phase_deg.push(y.arg().to_degrees());
+        }
+    }
+    for c in &mut curves {
+        if c.zero.is_none() && c.values.iter().all(|v| v.re == 0.0 && v.im == 0.0) {
+            c.zero = Some(ZeroResponse::NotExcited);
         }
     }
     Ok(FrequencyResponse {
@@ -360,10 +398,56 @@ fn check_amplification(q: &[C64], f: &[C64], sigma: f64) -> Result<(), usize> {
     Ok(())
 }
 
-/// The complex solver: sparse bordered system or dense reduced one.
+/// The complex solver: sparse bordered system or dense reduced one (with what it needs to
+/// recover the reactions, when a response asks for them).
 enum Solver {
     Sparse(Box<SparseSolver>),
-    Dense,
+    Dense(Option<DenseReactions>),
+}
+
+/// The reactions of the dense reduced solution: `B^T L = F - Z Q` solved in the least-squares
+/// sense (exact for a consistent system: the residual of the dynamics lies in the range of
+/// `B^T` once `N^T (F - Z Q) = 0`), by a column-pivoted QR of `B^T`.
+struct DenseReactions {
+    qr: faer::linalg::solvers::ColPivQr<f64>,
+    mass: Mat<f64>,
+    damping: Mat<f64>,
+    stiffness: Mat<f64>,
+}
+
+impl DenseReactions {
+    fn new(lin: &LinearModel) -> Self {
+        Self {
+            qr: lin
+                .constraint_jacobian()
+                .transpose()
+                .to_owned()
+                .col_piv_qr(),
+            mass: lin.mass().clone(),
+            damping: lin.effective_damping(),
+            stiffness: lin.effective_stiffness(),
+        }
+    }
+
+    /// `L` for the solution `q` of load `f` at `w`.
+    fn reactions(&self, f: &[C64], q: &[C64], w: f64) -> Vec<C64> {
+        let n = q.len();
+        let qm = Mat::from_fn(n, 2, |i, c| if c == 0 { q[i].re } else { q[i].im });
+        // Z q with Z = K - w^2 M + i w C (real matrices on the (re, im) columns)
+        let kq = &self.stiffness * &qm - (&self.mass * &qm) * faer::Scale(w * w);
+        let cq = &self.damping * &qm;
+        let r = Mat::from_fn(n, 2, |i, c| {
+            if c == 0 {
+                f[i].re - (kq[(i, 0)] - w * cq[(i, 1)])
+            } else {
+                f[i].im - (kq[(i, 1)] + w * cq[(i, 0)])
+            }
+        });
+        let l = self.qr.solve_lstsq(&r);
+        (0..l.nrows())
+            .map(|i| C64::new(l[(i, 0)], l[(i, 1)]))
+            .collect()
+    }
 }
 
 struct SparseSolver {
@@ -408,14 +492,15 @@ impl Solver {
         })))
     }
 
-    /// `Q` (DOF space) at circular frequency `w`.
+    /// `Q` (DOF space) and the reactions `L` (one per constraint equation; empty when the
+    /// dense solver was not asked for them) at circular frequency `w`.
     fn solve(
         &mut self,
         lin: &LinearModel,
         f: &[C64],
         w: f64,
         hz: f64,
-    ) -> Result<Vec<C64>, LinearError> {
+    ) -> Result<(Vec<C64>, Vec<C64>), LinearError> {
         let singular = |i: usize| LinearError::Singular {
             frequency_hz: hz,
             unknown: if i < lin.n_dof() {
@@ -462,9 +547,11 @@ impl Solver {
                 }
                 let q: Vec<C64> = (0..s.n_dof).map(|i| rhs[(i, 0)]).collect();
                 check_amplification(&q, f, sigma).map_err(singular)?;
-                Ok(q)
+                // the multiplier unknowns were scaled with the constraint columns
+                let l = (s.n_dof..n).map(|i| rhs[(i, 0)] * sigma).collect();
+                Ok((q, l))
             }
-            Solver::Dense => {
+            Solver::Dense(reactions) => {
                 let (m, c, k) = (
                     lin.reduced_mass(),
                     lin.reduced_damping(),
@@ -505,7 +592,11 @@ impl Solver {
                     .fold(0.0f64, f64::max);
                 let q = lin.expand(&yv);
                 check_amplification(&q, f, sigma).map_err(singular)?;
-                Ok(q)
+                let l = match reactions {
+                    Some(r) if constrained => r.reactions(f, &q, w),
+                    _ => Vec::new(),
+                };
+                Ok((q, l))
             }
         }
     }
