@@ -1,14 +1,16 @@
 //! `driveline campbell SCENARIO --rpm FROM:TO:N [--body NAME] [--below HZ] [--json]
 //! [--out DIR]`: the Campbell diagram about the direct steady state, the whole train's
 //! speeds scaled with the reference body's (see [`driveline::solvers::campbell`]): tracked
-//! modes (MAC), whirl and motion labels, 1x and 2x orders of the reference body and the
-//! critical speeds; `--out` draws it (SVG and PNG).
+//! modes (MAC), whirl and motion labels, excitation orders (`--orders`: multiples of any
+//! body's speed, gear-mesh tooth-passing orders; default 1x and 2x of the reference body),
+//! the critical speeds and the onset speed of instability; `--out` draws it (SVG and PNG).
 
 use super::modes::{linear_model, positive};
 use super::{CliError, print_json};
 use driveline::io::plot::{Chart, Series};
 use driveline::io::scenario::Scenario;
 use driveline::solvers::campbell::{CampbellOptions, ExcitationOrder};
+use driveline::solvers::modal::Whirl;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -26,6 +28,12 @@ pub struct CampbellArgs {
     /// Track modes up to this frequency (Hz).
     #[arg(long, value_name = "HZ", default_value_t = 500.0)]
     pub below: f64,
+    /// Excitation orders, comma-separated: `N` (N times the reference body's speed),
+    /// `N*BODY` (N times BODY's speed), `blades*BODY` (the blade count of a propeller
+    /// body), `mesh:NAME` (tooth-passing order of gear mesh NAME: pinion teeth times the
+    /// pinion's speed). Default: `1,2`.
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub orders: Vec<String>,
     /// Print one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
@@ -52,6 +60,73 @@ pub(crate) fn parse_range(what: &str, s: &str) -> Result<(f64, f64, usize), CliE
         return Err(bad());
     }
     Ok((from, to, n))
+}
+
+/// One `--orders` item (see [`CampbellArgs::orders`]).
+fn parse_order(
+    sc: &Scenario,
+    model: &driveline::model::Model,
+    reference: &str,
+    item: &str,
+) -> Result<ExcitationOrder, CliError> {
+    let item = item.trim();
+    let bad = |why: String| CliError::Solve(format!("{}: --orders '{item}': {why}", sc.file));
+    let body = |name: &str| -> Result<String, CliError> {
+        if model.node_id(name).is_some() {
+            Ok(name.to_string())
+        } else {
+            Err(bad(format!("no body '{name}' in the scenario")))
+        }
+    };
+    let multiple = |n: &str| -> Result<f64, CliError> {
+        match n.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+            _ => Err(bad(format!("'{n}' is not a positive number"))),
+        }
+    };
+    if let Some(name) = item.strip_prefix("mesh:") {
+        let g = sc
+            .spec
+            .gear_meshes
+            .iter()
+            .find(|g| g.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = sc
+                    .spec
+                    .gear_meshes
+                    .iter()
+                    .map(|g| g.name.as_str())
+                    .collect();
+                bad(format!(
+                    "no gear mesh '{name}' (meshes: {})",
+                    if names.is_empty() {
+                        "none".to_string()
+                    } else {
+                        names.join(", ")
+                    }
+                ))
+            })?;
+        let z = g.pinion_tooth_count().ok_or_else(|| {
+            bad(format!(
+                "gear mesh '{name}' has no tooth count (give pinion_teeth or an ISO 6336 geometry)"
+            ))
+        })?;
+        let pinion = body(&g.pinion)?;
+        return Ok(ExcitationOrder::mesh(
+            &format!("mesh {name} ({z}x {pinion})"),
+            &pinion,
+            z,
+        ));
+    }
+    match item.split_once('*') {
+        Some((n, b)) if n.trim() == "blades" => Err(bad(format!(
+            "the scenario gives no blade count for '{}' (scenarios have no blade attribute yet): write the count, e.g. 4*{}",
+            b.trim(),
+            b.trim()
+        ))),
+        Some((n, b)) => Ok(ExcitationOrder::harmonic(&body(b.trim())?, multiple(n)?)),
+        None => Ok(ExcitationOrder::harmonic(reference, multiple(item)?)),
+    }
 }
 
 /// Run `campbell`.
@@ -85,10 +160,15 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
     };
     let mut opts = CampbellOptions::new(&body, CampbellOptions::rpm_range(from, to, n));
     opts.modal.max_frequency_hz = Some(a.below);
-    opts.orders = vec![
-        ExcitationOrder::once_per_revolution(&body),
-        ExcitationOrder::harmonic(&body, 2.0),
-    ];
+    let items: Vec<String> = if a.orders.is_empty() {
+        vec!["1".into(), "2".into()]
+    } else {
+        a.orders.clone()
+    };
+    opts.orders = items
+        .iter()
+        .map(|o| parse_order(&sc, &model, &body, o))
+        .collect::<Result<_, _>>()?;
     let t0 = std::time::Instant::now();
     let d = opts
         .run(&model, &model.params(), &state)
@@ -103,6 +183,8 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
             format!("{body} speed (rpm)"),
             "frequency (Hz)",
         );
+        // one colour and one legend entry per class: 150 tracks stay readable
+        let mut unstable = (Vec::new(), Vec::new());
         for t in &d.tracks {
             let (x, y): (Vec<f64>, Vec<f64>) = d
                 .speeds_rpm
@@ -110,20 +192,30 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
                 .zip(&t.points)
                 .filter_map(|(s, p)| p.map(|p| (*s, p.frequency_hz)))
                 .unzip();
+            for (s, p) in d.speeds_rpm.iter().zip(&t.points) {
+                if let Some(p) = p.filter(|p| p.unstable) {
+                    unstable.0.push(*s);
+                    unstable.1.push(p.frequency_hz);
+                }
+            }
             if x.len() >= 2 {
-                chart = chart.series(Series::new(
-                    format!("mode {} ({:?}, {:?})", t.id, t.motion_kind, t.whirl),
-                    x,
-                    y,
-                ));
+                let class = match t.whirl {
+                    Whirl::None => format!("{:?} modes", t.motion_kind),
+                    w => format!("{:?} modes, {w:?} whirl", t.motion_kind),
+                };
+                chart = chart.series(Series::new(class, x, y));
             }
         }
         for o in &d.orders {
-            chart = chart.series(Series::new(
-                o.order.label.clone(),
-                d.speeds_rpm.clone(),
-                o.frequencies_hz.clone(),
-            ));
+            chart = chart.series(
+                Series::new(
+                    format!("order {}", o.order.label),
+                    d.speeds_rpm.clone(),
+                    o.frequencies_hz.clone(),
+                )
+                .labelled_at_end()
+                .colour((0, 0, 0)),
+            );
         }
         if !d.critical_speeds.is_empty() {
             chart = chart.series(
@@ -132,7 +224,15 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
                     d.critical_speeds.iter().map(|c| c.speed_rpm).collect(),
                     d.critical_speeds.iter().map(|c| c.frequency_hz).collect(),
                 )
-                .as_points(),
+                .as_points()
+                .colour((255, 127, 14)),
+            );
+        }
+        if !unstable.0.is_empty() {
+            chart = chart.series(
+                Series::new("unstable (growing)", unstable.0, unstable.1)
+                    .as_points()
+                    .colour((214, 39, 40)),
             );
         }
         let stem = dir.join("campbell");
@@ -160,14 +260,42 @@ pub fn execute(a: &CampbellArgs) -> Result<(), CliError> {
         a.below,
         wall
     );
+    for o in &d.orders {
+        let role = if o.order.body == body {
+            "the reference body"
+        } else {
+            "its own speed, in the train's ratio to the reference"
+        };
+        println!(
+            "order {}: {} x the speed of {} ({role})",
+            o.order.label, o.order.multiple, o.order.body
+        );
+    }
+    match &d.stability.onset {
+        None => println!("stability: every tracked mode decays at every speed"),
+        Some(u) => println!(
+            "stability: UNSTABLE from {:.2} rpm{}: track {} ({:?}, {:?} whirl) at {:.4} Hz; {} track(s) grow somewhere in the sweep",
+            u.speed_rpm,
+            if u.at_sweep_start {
+                " (already at the start of its track)"
+            } else {
+                ""
+            },
+            u.track,
+            u.motion_kind,
+            u.whirl,
+            u.frequency_hz,
+            d.stability.unstable_tracks.len()
+        ),
+    }
     println!("critical speeds ({} found):", d.critical_speeds.len());
     println!(
-        "  {:<10} {:>6} {:>12} {:>12} {:>10} {:<10} {:<9}",
+        "  {:<24} {:>6} {:>12} {:>12} {:>10} {:<10} {:<9}",
         "order", "track", "rpm", "Hz", "zeta", "motion", "whirl"
     );
     for c in &d.critical_speeds {
         println!(
-            "  {:<10} {:>6} {:>12.2} {:>12.4} {:>10.4} {:<10} {:<9}",
+            "  {:<24} {:>6} {:>12.2} {:>12.4} {:>10.4} {:<10} {:<9}",
             c.order,
             c.track,
             c.speed_rpm,

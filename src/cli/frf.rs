@@ -240,7 +240,9 @@ pub fn execute(a: &FrfArgs) -> Result<(), CliError> {
                     Some(_) => format!("{} (zero, not drawn)", c.name),
                     None => c.name.clone(),
                 };
-                let y = if phase {
+                let y = if c.zero.is_some() {
+                    vec![f64::NAN; c.values.len()]
+                } else if phase {
                     c.values
                         .iter()
                         .zip(&c.phase_deg)

@@ -59,6 +59,8 @@ pub struct Series {
     pub points: bool,
     /// Write the label on the chart at the series' last point too (order lines).
     pub end_label: bool,
+    /// A fixed colour (instead of the next of the palette).
+    pub colour: Option<RGBColor>,
 }
 
 impl Series {
@@ -70,12 +72,19 @@ impl Series {
             y,
             points: false,
             end_label: false,
+            colour: None,
         }
     }
 
     /// Markers at the points instead of a line.
     pub fn as_points(mut self) -> Self {
         self.points = true;
+        self
+    }
+
+    /// Draw in colour `c` (red, green, blue).
+    pub fn colour(mut self, c: (u8, u8, u8)) -> Self {
+        self.colour = Some(RGBColor(c.0, c.1, c.2));
         self
     }
 
@@ -99,6 +108,27 @@ pub fn log10_or_gap(v: &[f64]) -> Vec<f64> {
             }
         })
         .collect()
+}
+
+/// Series colours: saturated and dark enough to read on white (Tableau 10 and darker
+/// companions), cycled.
+const COLOURS: [RGBColor; 12] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 0),
+    RGBColor(128, 128, 0),
+    RGBColor(0, 0, 128),
+    RGBColor(0, 128, 128),
+];
+
+fn colour(k: usize) -> RGBAColor {
+    COLOURS[k % COLOURS.len()].to_rgba()
 }
 
 /// Width of the legend panel right of the plot area (px): the legend never covers data.
@@ -222,11 +252,14 @@ impl Chart {
             }
         }
         let colour_of = |s: &Series, i: usize| {
+            if let Some(c) = s.colour {
+                return c.to_rgba();
+            }
             let k = labels
                 .iter()
                 .position(|l| *l == s.label)
                 .unwrap_or(labels.len() + i);
-            Palette99::pick(k).to_rgba()
+            colour(k)
         };
         let with_legend = self.series.len() > 1 || !labels.is_empty();
         let (w, _) = root.dim_in_pixel();
@@ -305,8 +338,10 @@ impl Chart {
         if let Some(area) = legend_area {
             self.draw_legend(&area, &labels, |l| {
                 let k = labels.iter().position(|x| *x == l).unwrap_or(0);
-                let points = self.series.iter().any(|s| s.label == l && s.points);
-                (Palette99::pick(k).to_rgba(), points)
+                let first = self.series.iter().position(|s| s.label == l);
+                let points = first.is_some_and(|i| self.series[i].points);
+                let c = first.map_or(colour(k), |i| colour_of(&self.series[i], i));
+                (c, points)
             })
             .map_err(err)?;
         }

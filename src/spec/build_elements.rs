@@ -99,7 +99,6 @@ pub(super) fn gear_mesh(
         PressureAngleSpec::Transverse(a) => m.pressure_angle(a).helix(helix),
         PressureAngleSpec::Normal(a) => m.normal_pressure_angle(a, helix),
     };
-    let mut teeth = g.pinion_teeth;
     m = match &g.stiffness {
         MeshStiffnessSpec::Torsional(k) => m.torsional_stiffness(*k),
         MeshStiffnessSpec::LineOfAction(k) => m.line_of_action_stiffness(*k),
@@ -108,7 +107,6 @@ pub(super) fn gear_mesh(
             let s = pair
                 .mesh_stiffness()
                 .map_err(|e| invalid("gear_mesh", &g.name, format!("ISO 6336 stiffness: {e}")))?;
-            teeth = teeth.or(Some(i.teeth[0]));
             m.line_of_action_stiffness(s.line_of_action_stiffness)
         }
     };
@@ -125,7 +123,7 @@ pub(super) fn gear_mesh(
     };
     m = m.backlash(g.backlash);
     m = m.flanks(flanks(spec, g, &axis)?);
-    let z = teeth.unwrap_or(0);
+    let z = g.pinion_tooth_count().unwrap_or(0);
     let h = |v: &[HarmonicSpec], scale: f64| -> Vec<MeshHarmonic> {
         v.iter()
             .map(|h| MeshHarmonic {

@@ -167,6 +167,15 @@ pub struct GearMeshSpec {
 }
 
 impl GearMeshSpec {
+    /// The pinion's tooth count: `pinion_teeth`, or else the ISO 6336 geometry's (`None`
+    /// when neither gives it). The mesh (tooth-passing) frequency is `teeth x pinion speed`.
+    pub fn pinion_tooth_count(&self) -> Option<u32> {
+        match &self.stiffness {
+            MeshStiffnessSpec::Iso6336(i) => self.pinion_teeth.or(Some(i.teeth[0])),
+            _ => self.pinion_teeth,
+        }
+        .filter(|z| *z > 0)
+    }
     /// The ISO 6336-1 gear pair of geometry `i` with this mesh's pressure and helix angles
     /// (spur: the transverse pressure angle is the normal one).
     pub fn iso_pair(&self, i: &Iso6336Spec) -> GearPair {

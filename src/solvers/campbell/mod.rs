@@ -164,6 +164,10 @@ pub struct TrackPoint {
     pub motion_kind: MotionKind,
     /// MAC with the track's point at the previous speed (1 at its first point).
     pub mac: f64,
+    /// Growth rate `Re s` (1/s): positive for a growing mode.
+    pub growth_rate_per_s: f64,
+    /// Whether the mode grows here (`Re s > 0` beyond round-off, [`crate::solvers::modal::Mode::unstable`]).
+    pub unstable: bool,
 }
 
 /// A mode followed over the speeds.
@@ -220,6 +224,83 @@ pub struct CriticalSpeed {
     pub motion_kind: MotionKind,
 }
 
+/// Where a tracked mode starts to grow.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InstabilityOnset {
+    /// Track id.
+    pub track: usize,
+    /// Speed of the reference body (rpm) where the growth rate crosses zero, interpolated
+    /// linearly between the last stable and the first unstable speed; the first speed of
+    /// the sweep when the mode is unstable there already (`at_sweep_start`).
+    pub speed_rpm: f64,
+    /// Whether the mode is already unstable at the first speed where it is tracked (the
+    /// onset is then at or below `speed_rpm`, outside the sweep or before the track starts).
+    pub at_sweep_start: bool,
+    /// Damped frequency there (Hz, interpolated).
+    pub frequency_hz: f64,
+    /// Whirl sense at the first unstable speed.
+    pub whirl: Whirl,
+    /// Motion class at the first unstable speed.
+    pub motion_kind: MotionKind,
+}
+
+/// The stability of the sweep: every tracked mode's onset of growth.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CampbellStability {
+    /// The lowest onset speed over all tracks (`None`: every tracked mode decays at every
+    /// speed).
+    pub onset: Option<InstabilityOnset>,
+    /// The onset of each track that grows somewhere, ascending speed.
+    pub unstable_tracks: Vec<InstabilityOnset>,
+}
+
+/// The first speed of `track` where its growth rate becomes positive (see
+/// [`InstabilityOnset`]); `None` when it decays everywhere.
+fn onset(track: &ModeTrack, rpm: &[f64]) -> Option<InstabilityOnset> {
+    let k = track
+        .points
+        .iter()
+        .position(|p| p.is_some_and(|p| p.unstable))?;
+    let b = track.points[k]?;
+    let prev = k.checked_sub(1).and_then(|j| track.points[j]);
+    let (speed_rpm, frequency_hz, at_sweep_start) = match prev {
+        Some(a) => {
+            // the zero of the growth rate between the two speeds (a decays, b grows)
+            let (ga, gb) = (a.growth_rate_per_s, b.growth_rate_per_s);
+            let x = if gb > ga {
+                (-ga / (gb - ga)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            (
+                rpm[k - 1] + x * (rpm[k] - rpm[k - 1]),
+                a.frequency_hz + x * (b.frequency_hz - a.frequency_hz),
+                false,
+            )
+        }
+        None => (rpm[k], b.frequency_hz, true),
+    };
+    Some(InstabilityOnset {
+        track: track.id,
+        speed_rpm,
+        at_sweep_start,
+        frequency_hz,
+        whirl: b.whirl,
+        motion_kind: b.motion_kind,
+    })
+}
+
+/// The onsets of instability of `tracks` over `rpm`.
+pub fn stability(tracks: &[ModeTrack], rpm: &[f64]) -> CampbellStability {
+    let mut unstable_tracks: Vec<InstabilityOnset> =
+        tracks.iter().filter_map(|t| onset(t, rpm)).collect();
+    unstable_tracks.sort_by(|a, b| a.speed_rpm.total_cmp(&b.speed_rpm));
+    CampbellStability {
+        onset: unstable_tracks.first().cloned(),
+        unstable_tracks,
+    }
+}
+
 /// A Campbell diagram.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CampbellDiagram {
@@ -237,6 +318,8 @@ pub struct CampbellDiagram {
     pub rigid_modes: Vec<usize>,
     /// Number of overdamped (real) modes at each speed.
     pub overdamped_modes: Vec<usize>,
+    /// Onset of instability of the tracked modes.
+    pub stability: CampbellStability,
 }
 
 /// Spin rate (rad/s) of node `name` in `state`.
@@ -427,7 +510,9 @@ fn campbell(
     )?;
     let tracks = tracker.finish();
     let critical_speeds = critical_speeds(&tracks, &orders, &ratios, &opts.speeds_rpm);
+    let stability = stability(&tracks, &opts.speeds_rpm);
     Ok(CampbellDiagram {
+        stability,
         reference_body: opts.reference_body.clone(),
         speeds_rpm: opts.speeds_rpm.clone(),
         rigid_modes,

@@ -99,6 +99,8 @@ impl Tracker {
                     whirl_ratio: m.whirl_ratio,
                     motion_kind: m.motion_kind,
                     mac,
+                    growth_rate_per_s: m.eigenvalue.re,
+                    unstable: m.unstable,
                 });
             }
             next.push((id, m.reduced_shape.clone(), mb));

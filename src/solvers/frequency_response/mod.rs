@@ -236,8 +236,9 @@ pub enum ZeroResponse {
     /// The output does not depend on positions, velocities or reactions to first order at
     /// the reference: identically zero for any load.
     NoStateDependence,
-    /// The output depends on the state, but the load does not move what it depends on
-    /// (every computed value is exactly 0, e.g. a load decoupled by symmetry).
+    /// The output depends on the state, but the load does not move what it depends on:
+    /// at every frequency the value is 0 or round-off (below 1e-12 of its gradients times
+    /// the largest unknowns of the solve), e.g. a load decoupled by symmetry.
     NotExcited,
 }
 
@@ -248,7 +249,9 @@ impl ZeroResponse {
             Self::NoStateDependence => {
                 "identically zero: the output does not depend on the state to first order"
             }
-            Self::NotExcited => "zero at every frequency: the load does not reach this output",
+            Self::NotExcited => {
+                "zero (to round-off) at every frequency: the load does not reach this output"
+            }
         }
     }
 }
@@ -349,29 +352,42 @@ fn frequency_response(
             zero: g.is_zero().then(|| ZeroResponse::NoStateDependence),
         })
         .collect();
+    let mut cancelled = vec![true; curves.len()];
     for &fr in frequencies_hz {
         let w = 2.0 * PI * fr;
         let (q, l) = solver.solve(lin, &f, w, fr)?;
-        for (c, (g, wtg)) in curves.iter_mut().zip(grads.iter().zip(&wt)) {
-            let mut y = C64::new(0.0, 0.0);
+        let largest = |v: &[C64]| v.iter().map(|x| x.norm()).fold(0.0f64, f64::max);
+        let (q_max, l_max) = (largest(&q), largest(&l));
+        for ((c, (g, wtg)), cancels) in curves
+            .iter_mut()
+            .zip(grads.iter().zip(&wt))
+            .zip(cancelled.iter_mut())
+        {
+            // y and its round-off scale, the gradients times the largest unknowns (the
+            // solve's round-off is relative to those): a y below it is a cancellation
+            // (an output the load does not reach), not a response
+            let (mut y, mut terms) = (C64::new(0.0, 0.0), 0.0);
             for i in 0..q.len() {
                 let gi = C64::new(g.gq[i] - wtg[i], w * g.gv[i]);
                 if gi.re != 0.0 || gi.im != 0.0 {
                     y += gi * q[i];
+                    terms += gi.norm() * q_max;
                 }
             }
             for (gl, li) in g.gl.iter().zip(&l) {
                 if *gl != 0.0 {
                     y += *li * *gl;
+                    terms += gl.abs() * l_max;
                 }
             }
+            *cancels &= y.norm() <= ROUND_OFF * terms;
             c.values.push(y);
             c.magnitude.push(y.norm());
             c.phase_deg.push(y.arg().to_degrees());
         }
     }
-    for c in &mut curves {
-        if c.zero.is_none() && c.values.iter().all(|v| v.re == 0.0 && v.im == 0.0) {
+    for (c, cancels) in curves.iter_mut().zip(cancelled) {
+        if c.zero.is_none() && cancels {
             c.zero = Some(ZeroResponse::NotExcited);
         }
     }
@@ -380,6 +396,10 @@ fn frequency_response(
         responses: curves,
     })
 }
+
+/// Relative size of a response below which it is round-off of the solve (gradients times
+/// the largest unknowns): 1e-12, some 5000 unit round-offs.
+const ROUND_OFF: f64 = 1e-12;
 
 /// A solution amplifying the load by more than 1e12 relative to the dynamic stiffness scale
 /// `sigma` is round-off on an exactly singular system (an undamped resonance, or a rigid
