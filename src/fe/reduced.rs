@@ -129,6 +129,11 @@ impl ReducedModel {
         self.psi.as_ref()
     }
 
+    /// The full FE system the basis recovers to (its DOF map and mass), if kept.
+    pub fn system(&self) -> Option<&FeSystem> {
+        self.system.as_deref()
+    }
+
     /// The interface node given by full-model index or name.
     pub fn interface(&self, node: impl Into<NodeRef>) -> FeResult<&InterfaceNode> {
         let r = node.into();

@@ -5,3 +5,4 @@ pub mod atomic;
 pub mod matrix_market;
 pub mod plot;
 pub mod scenario;
+pub mod shape_plot;

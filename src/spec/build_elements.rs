@@ -539,6 +539,18 @@ pub(super) fn flexible_body(
     Ok(())
 }
 
+/// The Craig-Bampton reduction flexible body `f` of `spec` compiles to (the same one, from
+/// the cache), and the line's direction along global x (+1 or -1): what mode-shape
+/// recovery (`u = Psi q`) needs. Its FE node positions are global (m).
+pub fn flexible_body_reduction(
+    spec: &ModelSpec,
+    f: &FlexibleBodySpec,
+) -> Result<(std::sync::Arc<ReducedModel>, f64), SpecError> {
+    let st = stations(f);
+    let names: Vec<String> = (0..st.len()).map(|i| format!("s{i}")).collect();
+    Ok((reduced_line(spec, f, &st, &names)?, line_direction(f)?))
+}
+
 /// Mass (kg) of each flexible body of `spec`, by name: `u^T M u` of its FE model before
 /// reduction (beams and point masses) for a unit translation field `u`, so imported
 /// matrices are weighed the same way as meshed lines.

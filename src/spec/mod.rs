@@ -34,7 +34,7 @@ pub mod build;
 mod build_couplings;
 mod build_elements;
 pub mod chock;
-pub use build_elements::flexible_body_masses;
+pub use build_elements::{flexible_body_masses, flexible_body_reduction};
 mod connector;
 mod coupling;
 mod dim;

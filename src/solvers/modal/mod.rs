@@ -50,8 +50,10 @@
 //! ```
 
 mod eigen;
+mod physical;
 mod shapes;
 
+pub use physical::{BodyShape, LineShape, ModeShape, ShapeMap, Station, StationKind, mac_vectors};
 pub(crate) use shapes::{ShapeContext, mat_vec};
 
 use crate::solvers::linearize::{LinearError, LinearModel};
@@ -91,6 +93,9 @@ pub struct ModalOptions {
     pub axis: [f64; 3],
     /// |whirl ratio| below which a lateral mode is labelled planar (no whirl sense).
     pub whirl_threshold: f64,
+    /// Share (of kinetic energy by direction, or of strain energy in the mounts) at or above
+    /// which a mode takes that class; below it in every direction the mode is mixed.
+    pub class_threshold: f64,
 }
 
 impl Default for ModalOptions {
@@ -107,6 +112,9 @@ impl Default for ModalOptions {
             // 1e-3: circular orbits give +-1, the elliptical orbits of anisotropic bearings
             // stay well above; an exactly planar mode gives round-off (~1e-12).
             whirl_threshold: 1e-3,
+            // a clear majority: a mode with 60 % in one direction reads as that direction;
+            // the coupled modes of a geared train below that are reported with their shares
+            class_threshold: 0.6,
         }
     }
 }
@@ -145,6 +153,46 @@ pub enum MotionKind {
     Lateral,
     /// Coordinates of linear (modal) nodes.
     Other,
+}
+
+/// The class of a mode (see [`ModalOptions::class_threshold`] and the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModeClass {
+    /// Zero frequency: a motion the model does not restrain (no damping ratio).
+    RigidBody,
+    /// A real eigenvalue (or a damped frequency below 1e-3 of the natural one): a decaying
+    /// motion, not an oscillation; listed apart from the modes.
+    Overdamped,
+    /// Mount elements store at least the class threshold of the strain energy.
+    Suspension,
+    /// Rotation about the axis carries at least the threshold of the kinetic energy.
+    Torsional,
+    /// Transverse translation and tilt carry at least the threshold (whirl in [`Mode::whirl`]).
+    Lateral,
+    /// Translation along the axis carries at least the threshold.
+    Axial,
+    /// No direction reaches the threshold (see [`Mode::motion`] for the shares).
+    Mixed,
+}
+
+impl ModeClass {
+    /// Whether the eigenvalue is an oscillating mode (not rigid, not overdamped).
+    pub fn is_mode(self) -> bool {
+        !matches!(self, ModeClass::RigidBody | ModeClass::Overdamped)
+    }
+}
+
+/// One element's work per cycle on a mode (see [`Mode::energy_feed`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ElementWork {
+    /// Element name.
+    pub name: String,
+    /// Element kind.
+    pub kind: String,
+    /// Work per cycle done by the element on the unit-modal-mass shape (J; > 0 feeds the
+    /// mode, < 0 dissipates).
+    pub work_per_cycle_j: f64,
 }
 
 /// Kinetic-energy shares of a mode by direction (they sum to 1).
@@ -224,6 +272,13 @@ pub struct Mode {
     pub strain_energy: Vec<EnergyShare>,
     /// Dissipated power by element (elements with a damping block, bodies excluded).
     pub dissipation: Vec<EnergyShare>,
+    /// The class (rigid-body, overdamped, suspension, torsional, lateral, axial, mixed).
+    pub class: ModeClass,
+    /// Strain-energy share of the Mount-role elements (0 without energies).
+    pub mount_share: f64,
+    /// Work per cycle of every element with a stiffness or damping block on the mode's
+    /// oscillation (largest first; empty for rigid and overdamped modes or without energies).
+    pub energy_feed: Vec<ElementWork>,
 }
 
 impl Mode {
@@ -245,6 +300,44 @@ impl Mode {
             .iter()
             .find(|e| e.name == name)
             .map_or(0.0, |e| e.fraction)
+    }
+    /// Damping ratio, `None` for a rigid-body mode (where it means nothing).
+    pub fn damping(&self) -> Option<f64> {
+        (self.class != ModeClass::RigidBody).then_some(self.damping_ratio)
+    }
+    /// Growth rate `Re s` (1/s) of an unstable mode.
+    pub fn growth_rate(&self) -> Option<f64> {
+        self.unstable.then_some(self.eigenvalue.re)
+    }
+    /// A label of the class, e.g. `"lateral (forward)"`, `"mixed (T 40 %, L 55 %)"`.
+    pub fn class_label(&self) -> String {
+        let m = &self.motion;
+        match self.class {
+            ModeClass::RigidBody => "rigid-body".into(),
+            ModeClass::Overdamped => "overdamped".into(),
+            ModeClass::Suspension => {
+                format!("suspension ({:.0} % mounts)", 100.0 * self.mount_share)
+            }
+            ModeClass::Torsional => "torsional".into(),
+            ModeClass::Axial => "axial".into(),
+            ModeClass::Lateral => match self.whirl {
+                Whirl::Forward => "lateral (forward)".into(),
+                Whirl::Backward => "lateral (backward)".into(),
+                Whirl::None => "lateral".into(),
+            },
+            ModeClass::Mixed => {
+                let mut v = format!(
+                    "mixed (T {:.0} %, A {:.0} %, L {:.0} %",
+                    100.0 * m.torsional,
+                    100.0 * m.axial,
+                    100.0 * m.lateral
+                );
+                if m.other > 0.005 {
+                    v += &format!(", other {:.0} %", 100.0 * m.other);
+                }
+                v + ")"
+            }
+        }
     }
     /// Kinetic-energy fraction of body `name`.
     pub fn kinetic_fraction(&self, name: &str) -> f64 {
@@ -287,6 +380,38 @@ impl ModeSet {
             .filter(|m| m.kinetic_fraction(name) >= min_fraction)
             .collect()
     }
+    /// The modes proper: oscillating, neither rigid nor overdamped (see [`ModeClass`]).
+    pub fn proper(&self) -> impl Iterator<Item = &Mode> {
+        self.modes.iter().filter(|m| m.class.is_mode())
+    }
+    /// The overdamped poles (listed apart from the modes).
+    pub fn overdamped_poles(&self) -> impl Iterator<Item = &Mode> {
+        self.modes
+            .iter()
+            .filter(|m| m.class == ModeClass::Overdamped)
+    }
+    /// The unstable eigenvalues (`Re s > 1e-9 |s|`), fastest growing first.
+    pub fn unstable(&self) -> Vec<&Mode> {
+        let mut v: Vec<&Mode> = self.modes.iter().filter(|m| m.unstable).collect();
+        v.sort_by(|a, b| b.eigenvalue.re.total_cmp(&a.eigenvalue.re));
+        v
+    }
+    /// The least-damped mode proper (smallest damping ratio; the most unstable if any).
+    pub fn least_damped(&self) -> Option<&Mode> {
+        self.proper()
+            .min_by(|a, b| a.damping_ratio.total_cmp(&b.damping_ratio))
+    }
+    /// The stability summary (see [`StabilitySummary`]).
+    pub fn stability(&self) -> StabilitySummary {
+        let unstable = self.unstable();
+        let least = self.least_damped();
+        StabilitySummary {
+            stable: unstable.is_empty(),
+            unstable_count: unstable.len(),
+            least_damped: least.map(|m| StabilityMode::of(m)),
+            unstable: unstable.iter().map(|m| StabilityMode::of(m)).collect(),
+        }
+    }
     /// Number of rigid-body modes.
     pub fn rigid_count(&self) -> usize {
         self.modes
@@ -296,14 +421,106 @@ impl ModeSet {
     }
 }
 
-impl ModalOptions {
-    /// Modes of `lin` by the method of these options (see the module docs).
-    pub fn modes(&self, lin: &LinearModel) -> Result<ModeSet, LinearError> {
-        modes(lin, self)
+/// One mode in a [`StabilitySummary`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StabilityMode {
+    /// Natural frequency (Hz).
+    pub natural_frequency_hz: f64,
+    /// Damped frequency (Hz).
+    pub frequency_hz: f64,
+    /// Damping ratio.
+    pub damping_ratio: f64,
+    /// `Re s` (1/s): growth rate if positive, decay rate if negative.
+    pub growth_rate_per_s: f64,
+    /// Class label.
+    pub class: String,
+    /// The elements that feed it (positive work per cycle), largest first, at most five.
+    pub fed_by: Vec<ElementWork>,
+}
+
+impl StabilityMode {
+    fn of(m: &Mode) -> Self {
+        Self {
+            natural_frequency_hz: m.natural_frequency_hz,
+            frequency_hz: m.frequency_hz,
+            damping_ratio: m.damping_ratio,
+            growth_rate_per_s: m.eigenvalue.re,
+            class: m.class_label(),
+            fed_by: m
+                .energy_feed
+                .iter()
+                .filter(|w| w.work_per_cycle_j > 0.0)
+                .take(5)
+                .cloned()
+                .collect(),
+        }
     }
 }
 
-pub(crate) fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, LinearError> {
+/// Stability of a mode set: the unstable modes (`Re s > 1e-9 |s|`: beyond the round-off of
+/// the eigen solver, whose eigenvalue errors are ~eps |s_max|), the least-damped mode, and
+/// the elements that feed them by their work per cycle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StabilitySummary {
+    /// No unstable eigenvalue.
+    pub stable: bool,
+    /// Number of unstable eigenvalues.
+    pub unstable_count: usize,
+    /// The least-damped mode proper.
+    pub least_damped: Option<StabilityMode>,
+    /// The unstable ones, fastest growing first.
+    pub unstable: Vec<StabilityMode>,
+}
+
+/// MAC matrix `mac[i][j]` of mode `i` of `a` against mode `j` of `b` ([`mac_vectors`],
+/// unweighted) on the DOFs the two sets share by name (e.g. two speeds of one model, or a
+/// hard-mounted and a resilient variant of one train); an error if they share none.
+pub fn mac(a: &ModeSet, b: &ModeSet) -> Result<Vec<Vec<f64>>, LinearError> {
+    let pairs: Vec<(usize, usize)> = a
+        .dof_names
+        .iter()
+        .enumerate()
+        .filter_map(|(i, n)| b.dof_names.iter().position(|m| m == n).map(|j| (i, j)))
+        .collect();
+    if pairs.is_empty() {
+        return Err(LinearError::InvalidInput(
+            "the two mode sets share no DOF name: nothing to compare".into(),
+        ));
+    }
+    let pick = |m: &Mode, first: bool| -> Vec<C64> {
+        pairs
+            .iter()
+            .map(|&(i, j)| m.shape[if first { i } else { j }])
+            .collect()
+    };
+    let bs: Vec<Vec<C64>> = b.modes.iter().map(|m| pick(m, false)).collect();
+    Ok(a.modes
+        .iter()
+        .map(|ma| {
+            let va = pick(ma, true);
+            bs.iter().map(|vb| mac_vectors(&va, vb)).collect()
+        })
+        .collect())
+}
+
+impl ModalOptions {
+    /// Modes of `lin` by the method of these options (see the module docs). Flexible
+    /// bodies' coordinates count as "other" motion; [`Self::modes_mapped`] resolves them.
+    pub fn modes(&self, lin: &LinearModel) -> Result<ModeSet, LinearError> {
+        modes(lin, self, None)
+    }
+    /// Modes of `lin` with the flexible bodies' kinetic energy split into directions
+    /// through the shape map (`map` built from the scenario `lin` came from).
+    pub fn modes_mapped(&self, lin: &LinearModel, map: &ShapeMap) -> Result<ModeSet, LinearError> {
+        modes(lin, self, Some(map))
+    }
+}
+
+pub(crate) fn modes(
+    lin: &LinearModel,
+    opts: &ModalOptions,
+    map: Option<&ShapeMap>,
+) -> Result<ModeSet, LinearError> {
     check_options(opts)?;
     let method = match opts.method {
         ModalMethod::Auto if lin.is_undamped() => ModalMethod::Undamped,
@@ -315,7 +532,7 @@ pub(crate) fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, L
         ModalMethod::Undamped => undamped_eigen(lin)?,
         _ => damped_eigen(lin, rigid_s)?,
     };
-    let ctx = ShapeContext::new(lin, opts);
+    let ctx = ShapeContext::new(lin, opts, map);
     let mut out = Vec::with_capacity(raw.len());
     let mut rigid = RigidBasis::default();
     for (s, y) in raw {
@@ -365,6 +582,12 @@ fn check_options(opts: &ModalOptions) -> Result<(), LinearError> {
         return Err(LinearError::InvalidInput(format!(
             "whirl threshold must be in [0, 1), got {}",
             opts.whirl_threshold
+        )));
+    }
+    if !(opts.class_threshold > 0.5 && opts.class_threshold <= 1.0) {
+        return Err(LinearError::InvalidInput(format!(
+            "class threshold must be in (0.5, 1], got {}",
+            opts.class_threshold
         )));
     }
     Ok(())

@@ -1,8 +1,12 @@
 //! Mode shapes from the eigenvectors: normalisation, whirl and motion labels, and the
 //! energy shares of bodies and elements.
 
-use super::{C64, EnergyShare, ModalOptions, Mode, ModeKind, MotionShares, Whirl};
+use super::{
+    C64, ElementWork, EnergyShare, ModalOptions, Mode, ModeClass, ModeKind, MotionShares, ShapeMap,
+    Whirl,
+};
 use crate::math::rotation::orthogonal_unit;
+use crate::model::Role;
 use crate::solvers::linearize::LinearModel;
 use faer::Mat;
 use nalgebra::{Matrix3, Vector3};
@@ -14,6 +18,7 @@ pub(crate) struct ShapeContext<'a> {
     /// (first dof, n dof, rigid, axis, spinning, M block 6x6 or diagonal for linear)
     nodes: Vec<NodeAxes>,
     energies: bool,
+    map: Option<&'a ShapeMap>,
 }
 
 struct NodeAxes {
@@ -27,7 +32,11 @@ struct NodeAxes {
 }
 
 impl<'a> ShapeContext<'a> {
-    pub(crate) fn new(lin: &'a LinearModel, opts: &ModalOptions) -> Self {
+    pub(crate) fn new(
+        lin: &'a LinearModel,
+        opts: &ModalOptions,
+        map: Option<&'a ShapeMap>,
+    ) -> Self {
         let m = lin.mass();
         let default_axis = Vector3::from(opts.axis).normalize();
         let nodes = lin
@@ -62,6 +71,7 @@ impl<'a> ShapeContext<'a> {
             lin,
             nodes,
             energies: opts.energies,
+            map,
         }
     }
 
@@ -87,7 +97,7 @@ impl<'a> ShapeContext<'a> {
         let rigid = fn_hz < opts.rigid_tolerance_hz;
         let kind = if rigid {
             ModeKind::Rigid
-        } else if s.im > 0.0 {
+        } else if s.im > OVERDAMPED_IM * s.norm() {
             ModeKind::Oscillatory
         } else {
             ModeKind::Overdamped
@@ -98,18 +108,59 @@ impl<'a> ShapeContext<'a> {
             0.0
         };
         let (whirl, whirl_ratio) = self.whirl(&phi, opts.whirl_threshold);
-        let motion = self.motion(&phi);
         // velocity perturbation dv = (s - W) phi (rigid modes: the shape itself)
+        let wphi = lin.w_times(&phi);
         let dv: Vec<C64> = if rigid {
             phi.clone()
         } else {
-            let wphi = lin.w_times(&phi);
             phi.iter().zip(&wphi).map(|(p, w)| s * p - w).collect()
         };
-        let (kinetic_energy, strain_energy, dissipation) = if self.energies {
+        let motion = self.motion(&dv);
+        let (kinetic_energy, mut strain_energy, mut dissipation) = if self.energies {
             self.energies(&phi, &dv)
         } else {
             (Vec::new(), Vec::new(), Vec::new())
+        };
+        // a rigid motion stores no strain energy: its "shares" would be ratios of round-off
+        if rigid {
+            strain_energy.clear();
+            dissipation.clear();
+        }
+        let mount_share: f64 = strain_energy
+            .iter()
+            .filter(|e| {
+                lin.elements()
+                    .iter()
+                    .any(|b| b.name == e.name && b.role == Role::Mount)
+            })
+            .map(|e| e.fraction)
+            .sum();
+        let class = match kind {
+            ModeKind::Rigid => ModeClass::RigidBody,
+            ModeKind::Overdamped => ModeClass::Overdamped,
+            ModeKind::Oscillatory => {
+                let t = opts.class_threshold;
+                if mount_share >= t {
+                    ModeClass::Suspension
+                } else if motion.torsional >= t {
+                    ModeClass::Torsional
+                } else if motion.lateral >= t {
+                    ModeClass::Lateral
+                } else if motion.axial >= t {
+                    ModeClass::Axial
+                } else {
+                    ModeClass::Mixed
+                }
+            }
+        };
+        let energy_feed = if self.energies && kind == ModeKind::Oscillatory {
+            // the oscillation's velocity (i w - W) phi: the growth part of s changes the
+            // stored energy, it is not work done by an element
+            let w = C64::new(0.0, s.im);
+            let osc: Vec<C64> = phi.iter().zip(&wphi).map(|(p, x)| w * p - x).collect();
+            self.work_per_cycle(&phi, &osc, s.im)
+        } else {
+            Vec::new()
         };
         Mode {
             eigenvalue: s,
@@ -127,7 +178,44 @@ impl<'a> ShapeContext<'a> {
             kinetic_energy,
             strain_energy,
             dissipation,
+            class,
+            mount_share,
+            energy_feed,
         }
+    }
+
+    /// Work per cycle `W_e = (pi / w) Re(v^H f_e)`, `f_e = -(K_e phi + C_e v)`, of every
+    /// element with a stiffness or damping block on the oscillation `phi e^{i w t}` with
+    /// velocity `v` (inertia blocks left out: they exchange kinetic energy, they do no net
+    /// work). A symmetric stiffness and a skew (gyroscopic) damping do none; the skew part
+    /// of a stiffness (follower and cross-coupled terms) and a negative damping do.
+    fn work_per_cycle(&self, phi: &[C64], v: &[C64], w: f64) -> Vec<ElementWork> {
+        let mut out: Vec<ElementWork> = self
+            .lin
+            .elements()
+            .iter()
+            .filter_map(|e| {
+                let n = e.dofs.len();
+                let mut p = 0.0;
+                for j in 0..n {
+                    let (pj, vj) = (phi[e.dofs[j]], v[e.dofs[j]]);
+                    for i in 0..n {
+                        let (k, c) = (e.stiffness[i + j * n], e.damping[i + j * n]);
+                        if k == 0.0 && c == 0.0 {
+                            continue;
+                        }
+                        p -= (v[e.dofs[i]].conj() * (pj * k + vj * c)).re;
+                    }
+                }
+                (p != 0.0).then(|| ElementWork {
+                    name: e.name.clone(),
+                    kind: e.kind.into(),
+                    work_per_cycle_j: PI / w * p,
+                })
+            })
+            .collect();
+        out.sort_by(|a, b| b.work_per_cycle_j.total_cmp(&a.work_per_cycle_j));
+        out
     }
 
     fn frame(axis: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
@@ -170,30 +258,40 @@ impl<'a> ShapeContext<'a> {
         (w, ratio)
     }
 
-    fn motion(&self, phi: &[C64]) -> MotionShares {
+    /// Kinetic energy `Re(v_d^H (M v))` of the velocity amplitudes `v` split by direction
+    /// `d` (the masked parts `v_d` sum to `v`, so the shares sum to 1): rigid nodes by the
+    /// projection of their translation and rotation on their axis, mapped flexible bodies by
+    /// their FE DOFs (`Psi_d^T M Psi`), other linear coordinates as "other".
+    fn motion(&self, v: &[C64]) -> MotionShares {
         let mut s = MotionShares::default();
-        let m = self.lin.mass();
+        let mv = mat_vec(self.lin.mass(), v);
         for nd in &self.nodes {
             if !nd.rigid {
-                for i in nd.first..nd.first + nd.n {
-                    let mut mi = C64::new(0.0, 0.0);
-                    for j in nd.first..nd.first + nd.n {
-                        mi += phi[j] * m[(i, j)];
-                    }
-                    s.other += (phi[i].conj() * mi).re;
+                if let Some([ax, tor, lat]) = self.map.and_then(|m| m.split(nd.first, v)) {
+                    s.axial += ax;
+                    s.torsional += tor;
+                    s.lateral += lat;
+                } else {
+                    s.other += (nd.first..nd.first + nd.n)
+                        .map(|i| (v[i].conj() * mv[i]).re)
+                        .sum::<f64>();
                 }
                 continue;
             }
-            let a = nd.axis;
-            let t = vec3(phi, nd.first);
-            let r = vec3(phi, nd.first + 3);
-            let ta = dot3(&a, &t);
-            let ra = dot3(&a, &r);
-            let t_ax = a.map(|x| C64::new(x, 0.0)) * ta;
-            let r_ax = a.map(|x| C64::new(x, 0.0)) * ra;
-            s.axial += quad3(&nd.mtt, &t_ax);
-            s.torsional += quad3(&nd.mrr, &r_ax);
-            s.lateral += quad3(&nd.mtt, &(t - t_ax)) + quad3(&nd.mrr, &(r - r_ax));
+            let a = nd.axis.map(|x| C64::new(x, 0.0));
+            for (o, axial) in [(nd.first, true), (nd.first + 3, false)] {
+                let x = vec3(v, o);
+                let fx = vec3(&mv, o);
+                let along = a * dot3(&nd.axis, &x);
+                let e_along = dotc(&along, &fx);
+                let e_across = dotc(&(x - along), &fx);
+                if axial {
+                    s.axial += e_along;
+                } else {
+                    s.torsional += e_along;
+                }
+                s.lateral += e_across;
+            }
         }
         let sum = s.torsional + s.axial + s.lateral + s.other;
         if sum > 0.0 {
@@ -281,6 +379,16 @@ pub(crate) fn mat_vec(a: &Mat<f64>, x: &[C64]) -> Vec<C64> {
 fn vec3(x: &[C64], o: usize) -> Vector3<C64> {
     Vector3::new(x[o], x[o + 1], x[o + 2])
 }
+
+/// `Re(x^H y)`.
+fn dotc(x: &Vector3<C64>, y: &Vector3<C64>) -> f64 {
+    (0..3).map(|i| (x[i].conj() * y[i]).re).sum()
+}
+
+/// A damped frequency below this fraction of the natural one (damping ratio at or above
+/// 0.999, `sqrt(1 - 0.999^2)`) is an overdamped pole, not an oscillation: its damped period
+/// is over 140 times its decay time `1 / (zeta w_n)`, so no cycle is ever seen.
+const OVERDAMPED_IM: f64 = 0.044_710;
 
 fn dot3(a: &Vector3<f64>, v: &Vector3<C64>) -> C64 {
     v[0] * a[0] + v[1] * a[1] + v[2] * a[2]
