@@ -97,20 +97,28 @@ fn draw<DB: DrawingBackend>(
         (x0 - 1.0, x0 + 1.0)
     };
     let re = |d: usize| -> Vec<f64> { line.dofs.iter().map(|v| v[d].re).collect() };
-    let panels: [(&str, Vec<(&str, Vec<f64>)>); 3] = [
-        ("lateral (m)", vec![("uy", re(1)), ("uz", re(2))]),
-        ("torsional rx (rad)", vec![("rx", re(3))]),
-        ("axial ux (m)", vec![("ux", re(0))]),
+    // one curve colour per panel position; the y label names them (no legend box to
+    // cover the data)
+    let colors = [RGBColor(200, 20, 60), RGBColor(20, 140, 60)];
+    let panels: [(&str, Vec<Vec<f64>>); 3] = [
+        ("lateral (m): uy red, uz green", vec![re(1), re(2)]),
+        ("torsional rx (rad)", vec![re(3)]),
+        ("axial ux (m)", vec![re(0)]),
     ];
+    // round-off level of the whole shape: a panel below it is drawn flat, not blown up
+    let all = line
+        .dofs
+        .iter()
+        .flat_map(|v| v.iter())
+        .fold(0.0f64, |a, v| a.max(v.norm()));
     let areas = root.split_evenly((3, 1));
     for (k, (area, (label, curves))) in areas.iter().zip(panels.iter()).enumerate() {
         let big = curves
             .iter()
-            .flat_map(|(_, v)| v.iter())
+            .flat_map(|v| v.iter())
             .fold(0.0f64, |a, v| a.max(v.abs()));
-        // a component the mode does not move is drawn flat on a unit range, not blown up
-        // from round-off
-        let h = if big > 0.0 { 1.08 * big } else { 1.0 };
+        let moved = big > 1e-9 * all;
+        let h = if moved { 1.08 * big } else { 1.0 };
         let mut chart = ChartBuilder::on(area)
             .margin(8)
             .x_label_area_size(if k == 2 { 40 } else { 18 })
@@ -118,9 +126,14 @@ fn draw<DB: DrawingBackend>(
             .build_cartesian_2d(x0..x1, -h..h)
             .map_err(err)?;
         let mut mesh = chart.configure_mesh();
-        mesh.y_desc(*label)
+        let desc = if moved {
+            label.to_string()
+        } else {
+            format!("{label}: not moved")
+        };
+        mesh.y_desc(desc)
             .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 15))
             .y_labels(5)
             .y_label_formatter(&|v| format!("{v:.2e}"));
         if k == 2 {
@@ -136,38 +149,28 @@ fn draw<DB: DrawingBackend>(
                 )))
                 .map_err(err)?;
             if k == 0 {
+                // names read downwards from the top of the first panel, beside the marker
                 let style = TextStyle::from(("sans-serif", 12).into_font())
                     .color(&c)
-                    .transform(FontTransform::Rotate270)
-                    .pos(Pos::new(HPos::Left, VPos::Top));
+                    .transform(FontTransform::Rotate90)
+                    .pos(Pos::new(HPos::Left, VPos::Bottom));
                 chart
                     .draw_series(std::iter::once(Text::new(
                         st.name.clone(),
-                        (st.station_m, 0.98 * h),
+                        (st.station_m, 0.97 * h),
                         style,
                     )))
                     .map_err(err)?;
             }
         }
-        for (i, (name, y)) in curves.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            let data: Vec<(f64, f64)> = x.iter().copied().zip(y.iter().copied()).collect();
-            chart
-                .draw_series(LineSeries::new(data, color.stroke_width(2)))
-                .map_err(err)?
-                .label(*name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
+        if moved {
+            for (y, color) in curves.iter().zip(colors) {
+                let data: Vec<(f64, f64)> = x.iter().copied().zip(y.iter().copied()).collect();
+                chart
+                    .draw_series(LineSeries::new(data, color.stroke_width(2)))
+                    .map_err(err)?;
+            }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
     }
     root.present().map_err(err)
 }

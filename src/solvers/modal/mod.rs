@@ -434,7 +434,8 @@ pub struct StabilityMode {
     pub growth_rate_per_s: f64,
     /// Class label.
     pub class: String,
-    /// The elements that feed it (positive work per cycle), largest first, at most five.
+    /// The elements that feed it (positive work per cycle, at least 1e-3 of the largest),
+    /// largest first, at most five.
     pub fed_by: Vec<ElementWork>,
 }
 
@@ -446,13 +447,16 @@ impl StabilityMode {
             damping_ratio: m.damping_ratio,
             growth_rate_per_s: m.eigenvalue.re,
             class: m.class_label(),
-            fed_by: m
-                .energy_feed
-                .iter()
-                .filter(|w| w.work_per_cycle_j > 0.0)
-                .take(5)
-                .cloned()
-                .collect(),
+            // feeders down to 1e-3 of the largest (below that: round-off of symmetric blocks)
+            fed_by: {
+                let top = m.energy_feed.first().map_or(0.0, |w| w.work_per_cycle_j);
+                m.energy_feed
+                    .iter()
+                    .filter(|w| w.work_per_cycle_j > 0.0 && w.work_per_cycle_j >= 1e-3 * top)
+                    .take(5)
+                    .cloned()
+                    .collect()
+            },
         }
     }
 }
