@@ -406,3 +406,68 @@ fn compare_text_shows_limits_and_the_suspension() {
         assert!(s.contains(needle), "missing '{needle}' in\n{s}");
     }
 }
+
+#[test]
+fn modes_flags_the_unstable_whirl_lists_overdamped_poles_apart_and_writes_shapes() {
+    let dir = tmp("modes_shapes");
+    let o = run(&[
+        "modes",
+        "hard_mounted",
+        "--below",
+        "8",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = text(&o.stdout);
+    // the 5.97 Hz forward whirl is marked in the table and summarised
+    let row = s.lines().find(|l| l.contains("5.9705")).unwrap();
+    assert!(
+        row.contains("UNSTABLE") && row.contains("lateral (forward)"),
+        "{row}"
+    );
+    assert!(s.contains("stability: UNSTABLE, 1 growing mode(s)"), "{s}");
+    assert!(s.contains("propeller_law (speed_torque)"), "{s}");
+    // no zeta -1 on the rigid-body mode, overdamped poles on a line of their own
+    let rigid = s.lines().find(|l| l.contains("rigid-body")).unwrap();
+    assert!(!rigid.contains("-1.0000"), "{rigid}");
+    assert!(s.contains("overdamped poles: "), "{s}");
+    assert!(!s.lines().any(|l| l.contains("Overdamped")), "{s}");
+    let files = files_in(&dir);
+    assert!(files.contains(&"modes.csv".to_string()));
+    assert!(files.contains(&"mode_1.csv".to_string()));
+    assert!(
+        files.iter().any(|f| f.ends_with("_shaft_line.png")),
+        "{files:?}"
+    );
+    assert!(
+        files.iter().any(|f| f.ends_with("_shaft_line.svg")),
+        "{files:?}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+
+    let o = run(&["modes", "hard_mounted", "--below", "8", "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["stability"]["stable"], false);
+    let modes = v["modes"].as_array().unwrap();
+    let u = modes.iter().find(|m| m["unstable"] == true).unwrap();
+    assert_eq!(u["class"], "lateral");
+    assert!(u["growth_rate_per_s"].as_f64().unwrap() > 0.0);
+    let r = modes.iter().find(|m| m["class"] == "rigid-body").unwrap();
+    assert!(r["damping_ratio"].is_null());
+    // shapes: every body by name, the line at its FE nodes with stations in metres
+    let line = &u["shape"]["lines"][0];
+    assert_eq!(line["name"], "shaft_line");
+    let st = line["station_m"].as_array().unwrap();
+    assert!(st.len() > 400);
+    assert!((st.last().unwrap().as_f64().unwrap() - 109.0).abs() < 1e-9);
+    assert!(
+        u["shape"]["bodies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|b| b["name"] == "propeller")
+    );
+    assert!(v["overdamped_poles"].as_array().unwrap().len() > 0);
+}
