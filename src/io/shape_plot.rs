@@ -135,7 +135,14 @@ fn draw<DB: DrawingBackend>(
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 15))
             .y_labels(5)
-            .y_label_formatter(&|v| format!("{v:.2e}"));
+            .y_label_formatter(&|v| {
+                // a tick at round-off from zero prints as 0, not as -2.78e-17
+                if v.abs() < 1e-9 * h {
+                    "0".into()
+                } else {
+                    format!("{v:.2e}")
+                }
+            });
         if k == 2 {
             mesh.x_desc("station along the line (m)");
         }
@@ -154,10 +161,17 @@ fn draw<DB: DrawingBackend>(
                     .color(&c)
                     .transform(FontTransform::Rotate90)
                     .pos(Pos::new(HPos::Left, VPos::Bottom));
+                // at the right edge the name goes left of its marker, inside the plot
+                let span = x1 - x0;
+                let xl = if st.station_m > x0 + 0.97 * span {
+                    st.station_m - 0.015 * span
+                } else {
+                    st.station_m
+                };
                 chart
                     .draw_series(std::iter::once(Text::new(
                         st.name.clone(),
-                        (st.station_m, 0.97 * h),
+                        (xl, 0.97 * h),
                         style,
                     )))
                     .map_err(err)?;

@@ -491,6 +491,12 @@ pub fn mac(a: &ModeSet, b: &ModeSet) -> Result<Vec<Vec<f64>>, LinearError> {
             "the two mode sets share no DOF name: nothing to compare".into(),
         ));
     }
+    let kept = |s: &ModeSet| s.modes.iter().all(|m| m.shape.len() == s.dof_names.len());
+    if !kept(a) || !kept(b) {
+        return Err(LinearError::InvalidInput(
+            "a mode set without its shapes (stripped, e.g. by a Campbell sweep) has no MAC".into(),
+        ));
+    }
     let pick = |m: &Mode, first: bool| -> Vec<C64> {
         pairs
             .iter()
