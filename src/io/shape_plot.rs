@@ -125,6 +125,14 @@ fn draw<DB: DrawingBackend>(
             .y_label_area_size(96)
             .build_cartesian_2d(x0..x1, -h..h)
             .map_err(err)?;
+        // a tick at round-off from zero prints as 0, not as -2.78e-17
+        let tick = |v: &f64| {
+            if v.abs() < 1e-9 * h {
+                "0".to_string()
+            } else {
+                format!("{v:.2e}")
+            }
+        };
         let mut mesh = chart.configure_mesh();
         let desc = if moved {
             label.to_string()
@@ -135,14 +143,7 @@ fn draw<DB: DrawingBackend>(
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 15))
             .y_labels(5)
-            .y_label_formatter(&|v| {
-                // a tick at round-off from zero prints as 0, not as -2.78e-17
-                if v.abs() < 1e-9 * h {
-                    "0".into()
-                } else {
-                    format!("{v:.2e}")
-                }
-            });
+            .y_label_formatter(&tick);
         if k == 2 {
             mesh.x_desc("station along the line (m)");
         }
