@@ -19,6 +19,16 @@
 //! a `steady` result (serde_json writes a non-finite number as `null`), an error that
 //! names neither the file nor a flag.
 //!
+//! Invariants, in-process on each kept model at rest (spins and prescribed speeds zeroed) at
+//! its static equilibrium, where it has one: the frequency response at 0 Hz of every rigid
+//! translation to a unit force equals the static influence (central differences of two
+//! static solves with the force added to the scenario); an undamped model with a symmetric
+//! stiffness has its eigenvalues on the real or imaginary axis; where every element touching
+//! ground is a bearing or a mount, their reported loads balance the weight and the constant
+//! loads. A model without a static equilibrium at rest (a free spin) is not checked;
+//! `DRIVELINE_FUZZ_DEBUG=1` prints why each check did not apply, and the report counts the
+//! models each check covered.
+//!
 //! `cargo test --release --test fuzz_commands` runs 16 models (seed 1). The long campaign:
 //! `DRIVELINE_FUZZ_COMMANDS=200 DRIVELINE_FUZZ_SEED=7 cargo test --release --test
 //! fuzz_commands -- --ignored --nocapture command_campaign` (N models). Each finding is
@@ -26,9 +36,18 @@
 //! and its output), to be added to `tests/fuzz_regressions/commands/`, whose files are
 //! replayed by `command_regressions_do_not_panic`.
 
+use driveline::elements::loads::LoadFrame;
 use driveline::io::scenario::{BUILTIN, Scenario};
+use driveline::model::{ElementId, Model, Role, State};
+use driveline::solvers::frequency_response::{FrfOptions, HarmonicLoad, Response};
+use driveline::solvers::linearize::LinearizeOptions;
+use driveline::solvers::modal::{ModalMethod, ModalOptions};
+use driveline::solvers::statics::StaticOptions;
 use driveline::spec::attributes::{Item, set_item};
-use driveline::spec::{FlexModelSpec, GROUND, ModelSpec};
+use driveline::spec::{
+    FlanksSpec, FlexModelSpec, GROUND, LoadFrameSpec, LoadKind, LoadSpec, ModelSpec, Pose,
+    flexible_body_masses,
+};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -509,6 +528,341 @@ fn commands(rng: &mut Rng, s: &ModelSpec, file: &str) -> Vec<Vec<String>> {
     out
 }
 
+// ---------------------------------------------------------------------------------------
+// Invariants, checked in-process on every accepted model (at rest, at its static
+// equilibrium). A command can exit 0 and still be wrong; these catch a wrong Jacobian, a
+// frequency response that is not the static influence at zero frequency, or a conservative
+// model with eigenvalues off the axes.
+
+/// What the invariant checks found on one model: `None` where the check did not apply
+/// (the reason is counted, not a finding).
+#[derive(Default, Debug)]
+struct Checked {
+    frf_static: Option<Result<(), String>>,
+    conservative: Option<Result<(), String>>,
+    balance: Option<Result<(), String>>,
+}
+
+/// An invariant that does not apply (`None`); `DRIVELINE_FUZZ_DEBUG` prints why.
+fn skip<T>(why: impl std::fmt::Display) -> Option<T> {
+    if std::env::var_os("DRIVELINE_FUZZ_DEBUG").is_some() {
+        eprintln!("invariant skipped: {why}");
+    }
+    None
+}
+
+/// The model at rest: every initial spin and prescribed speed zeroed; a mesh loaded on the
+/// flank its pinion drives engages both flanks (at rest no flank is driven).
+fn at_rest(s: &ModelSpec) -> ModelSpec {
+    let mut r = s.clone();
+    for g in &mut r.gear_meshes {
+        if g.flanks == FlanksSpec::DrivingPinion {
+            g.flanks = FlanksSpec::Both;
+        }
+    }
+    for b in &mut r.bodies {
+        b.angular_velocity = [0.0; 3];
+    }
+    for p in &mut r.prescribed_speeds {
+        let t = p.attributes();
+        let names: Vec<&str> = t
+            .iter()
+            .filter(|a| a.name.contains("speed"))
+            .map(|a| a.name)
+            .collect();
+        for n in names {
+            let _ = set_item(p, n, 0.0);
+        }
+    }
+    r
+}
+
+/// Zero every damping coefficient of `items` (not time constants).
+fn undamp<T: Item>(items: &mut [T]) {
+    for it in items.iter_mut() {
+        let mut table = it.attributes();
+        table.extend(it.components());
+        for a in table {
+            if a.name.contains("damp") && !a.name.contains("time") && (a.get)(it) != 0.0 {
+                let _ = set_item(it, a.name, 0.0);
+            }
+        }
+    }
+}
+
+fn undamped(s: &ModelSpec) -> ModelSpec {
+    let mut r = s.clone();
+    undamp(&mut r.bushings);
+    undamp(&mut r.bearings);
+    undamp(&mut r.torsional_springs);
+    undamp(&mut r.mounts);
+    undamp(&mut r.coupling_joints);
+    undamp(&mut r.couplings);
+    undamp(&mut r.ball_bearings);
+    undamp(&mut r.gear_meshes);
+    undamp(&mut r.quill_shafts);
+    undamp(&mut r.flexible_bodies);
+    r
+}
+
+/// Compile `s` and solve its static equilibrium from the initial state (`None`: it has none
+/// the solver can find, e.g. a free rotation; the commands report that as a located error).
+fn statics(s: &ModelSpec) -> Option<(Model, State)> {
+    let model = match driveline::analyses::chock::builder(s).map(|b| b.compile()) {
+        Ok(Ok(m)) => m,
+        e => return skip(format!("compile: {:?}", e.map(|_| ()))),
+    };
+    let mut st = State::initial(&model);
+    if let Err(e) = StaticOptions::default().solve(&model, &model.params(), &mut st) {
+        return skip(format!("statics: {e}"));
+    }
+    Some((model, st))
+}
+
+/// Translations of every rigid node (m), in node order.
+fn translations(model: &Model, st: &State) -> Vec<f64> {
+    model
+        .nodes()
+        .iter()
+        .filter(|n| n.is_rigid())
+        .flat_map(|n| {
+            st.rigid[n.config_offset]
+                .position
+                .iter()
+                .copied()
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+/// The zero-frequency response of every rigid translation to a unit force on `body` along
+/// `dir` equals the static influence: central differences of two static solves with a
+/// constant force of +-eps added to the scenario (eps scaled so that the largest response
+/// is about 1e-7 m, small against every clearance and contact deflection of these trains).
+/// Tolerance 1e-3 of the largest response: the differencing error is O(eps^2) on a smooth
+/// model, the statics converge to 1e-12 m (1e-5 of 1e-7 m).
+fn frf_matches_statics(s: &ModelSpec, body: &str, dir: usize) -> Option<Result<(), String>> {
+    let (model, x0) = statics(s)?;
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &x0)
+        .ok()?;
+    model.marker_id(body)?;
+    let mut e = [0.0; 3];
+    e[dir] = 1.0;
+    let load = HarmonicLoad::force(body, e, LoadFrame::Global);
+    let rigid: Vec<&str> = model
+        .nodes()
+        .iter()
+        .filter(|n| n.is_rigid())
+        .map(|n| n.name.as_str())
+        .collect();
+    let resp: Vec<Response> = rigid
+        .iter()
+        .flat_map(|n| (0..3).map(move |i| Response::dof(n, i)))
+        .collect();
+    let h = FrfOptions::default()
+        .response(&model, &lin, std::slice::from_ref(&load), &resp, &[0.0])
+        .ok()?;
+    let y: Vec<f64> = h.responses.iter().map(|c| c.values[0].re).collect();
+    let big = y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    if !(big.is_finite() && big > 0.0) {
+        return None;
+    }
+    let eps = 1e-7 / big;
+    let probe = |f: f64| {
+        let mut p = s.clone();
+        let mut force = [0.0; 3];
+        force[dir] = f;
+        p.loads.push(LoadSpec {
+            name: "fuzz_probe".into(),
+            body: body.into(),
+            origin: Pose::default(),
+            kind: LoadKind::Constant {
+                force,
+                torque: [0.0; 3],
+                frame: LoadFrameSpec::Global,
+            },
+        });
+        statics(&p).map(|(m, x)| translations(&m, &x))
+    };
+    let (plus, minus) = (probe(eps)?, probe(-eps)?);
+    let worst = plus
+        .iter()
+        .zip(&minus)
+        .zip(&y)
+        .map(|((p, m), y)| ((p - m) / (2.0 * eps) - y).abs())
+        .fold(0.0f64, f64::max);
+    Some(if worst <= 1e-3 * big {
+        Ok(())
+    } else {
+        Err(format!(
+            "frf at 0 Hz of a unit force on {body} along {} differs from the static influence \
+             by {:.3e} m/N (largest response {big:.3e} m/N)",
+            ["x", "y", "z"][dir],
+            worst
+        ))
+    })
+}
+
+/// An undamped model at rest with a symmetric stiffness is conservative: `M s^2 + K = 0`
+/// with symmetric `M`, `K` has `s^2` real, so every eigenvalue is on the real or the
+/// imaginary axis (real pairs only where `K` is indefinite). Tolerance 1e-6 of `|s|` on the
+/// smaller part: the dense eigen solver's backward error is about 1e-13 of the matrix norm,
+/// which moves a simple eigenvalue by about that much of `|s|max`.
+fn conservative_on_axes(s: &ModelSpec) -> Option<Result<(), String>> {
+    let (model, x0) = statics(&undamped(s))?;
+    let lin = LinearizeOptions::default()
+        .linearize(&model, &model.params(), &x0)
+        .ok()?;
+    if !lin.is_undamped() {
+        return None;
+    }
+    let k = lin.reduced_stiffness();
+    let n = k.nrows();
+    let (mut skew, mut norm) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        for j in 0..n {
+            skew = skew.max((k[(i, j)] - k[(j, i)]).abs());
+            norm = norm.max(k[(i, j)].abs());
+        }
+    }
+    if !(skew <= 1e-10 * norm) {
+        return None;
+    }
+    let set = ModalOptions {
+        method: ModalMethod::Damped,
+        energies: false,
+        ..Default::default()
+    }
+    .modes(&lin)
+    .ok()?;
+    // A rigid-body motion is a double zero eigenvalue of the first-order form; round-off
+    // splits it by about sqrt(eps) |s|max (1.5e-8 |s|max) in any direction, so eigenvalues
+    // below 1e-6 |s|max are numerically zero and exempt.
+    let top = set
+        .modes
+        .iter()
+        .fold(0.0f64, |a, m| a.max(m.eigenvalue.norm()));
+    for m in set
+        .modes
+        .iter()
+        .filter(|m| m.eigenvalue.norm() > 1e-6 * top)
+    {
+        let (re, im) = (m.eigenvalue.re.abs(), m.eigenvalue.im.abs());
+        if re.min(im) > 1e-6 * re.hypot(im) {
+            return Some(Err(format!(
+                "an undamped model at rest with symmetric stiffness has the eigenvalue \
+                 {:.6e} {:+.6e}i, off both axes",
+                m.eigenvalue.re, m.eigenvalue.im
+            )));
+        }
+    }
+    Some(Ok(()))
+}
+
+/// At rest, the loads the steady-state tables report (bearings and mounts: the force on the
+/// carried body) balance the weight (rigid and flexible bodies) and the constant loads:
+/// `sum F_reported + m g + sum F_loads = 0`. It applies when every element that touches
+/// ground is a bearing or a mount (a prescribed speed or a speed-torque load to ground
+/// carries no force; a joint's reaction is not in the table). Tolerance 1e-6 of the largest
+/// force involved: the statics converge to 1e-12 m against stiffnesses up to 1e12 N/m.
+fn weight_balances(s: &ModelSpec) -> Option<Result<(), String>> {
+    // a force in a body's axes turns with the body's (small) static rotation; torques do not
+    // enter the force balance
+    if s.loads.iter().any(|l| {
+        matches!(
+            l.kind,
+            LoadKind::Constant {
+                frame: LoadFrameSpec::Local,
+                force,
+                ..
+            } if force != [0.0; 3]
+        )
+    }) {
+        return None;
+    }
+    let (model, x0) = statics(s)?;
+    let params = model.params();
+    let mut sum = nalgebra::Vector3::zeros();
+    let mut scale = 0.0f64;
+    for (i, e) in model.elements().iter().enumerate() {
+        let id = ElementId(i);
+        if !model.layout(id).marker_group.iter().any(|g| g.is_none()) {
+            continue;
+        }
+        match e.role() {
+            Role::Bearing | Role::Mount => {
+                let o = model.element_outputs(&params, id, &x0);
+                let get = |k: &str| o.iter().find(|x| x.name == k).map(|x| x.value);
+                let (Some(fx), Some(fy), Some(fz)) =
+                    (get("force_x_n"), get("force_y_n"), get("force_z_n"))
+                else {
+                    return skip(format!("balance: {} has no force outputs", e.name()));
+                };
+                let f = nalgebra::Vector3::new(fx, fy, fz);
+                scale = scale.max(f.norm());
+                sum += f;
+            }
+            Role::Prescribed | Role::Load => {}
+            r => {
+                return skip(format!(
+                    "balance: {} ({r:?}) touches ground, its reaction is not in the tables",
+                    e.name()
+                ));
+            }
+        }
+    }
+    let Ok(masses) = flexible_body_masses(s) else {
+        return skip("balance: no flexible-body masses");
+    };
+    let flex: f64 = masses.iter().map(|(_, m)| m).sum();
+    let weight = (model.total_mass() + flex) * model.gravity();
+    scale = scale.max(weight.norm());
+    let mut applied = nalgebra::Vector3::zeros();
+    for l in &s.loads {
+        if let LoadKind::Constant { force, .. } = &l.kind {
+            let f = nalgebra::Vector3::from(*force);
+            scale = scale.max(f.norm());
+            applied += f;
+        }
+    }
+    if scale == 0.0 {
+        return None;
+    }
+    let r = sum + weight + applied;
+    Some(if r.norm() <= 1e-6 * scale {
+        Ok(())
+    } else {
+        Err(format!(
+            "at rest the bearing and mount loads sum to [{:.6e}, {:.6e}, {:.6e}] N, the weight \
+             is [{:.6e}, {:.6e}, {:.6e}] N and the constant loads [{:.6e}, {:.6e}, {:.6e}] N: \
+             off balance by {:.3e} N",
+            sum.x,
+            sum.y,
+            sum.z,
+            weight.x,
+            weight.y,
+            weight.z,
+            applied.x,
+            applied.y,
+            applied.z,
+            r.norm()
+        ))
+    })
+}
+
+/// Run the invariants on one accepted model.
+fn invariants(rng: &mut Rng, s: &ModelSpec) -> Checked {
+    let rest = at_rest(s);
+    let mut c = Checked::default();
+    if let Some(b) = s.bodies.get(rng.below(s.bodies.len())) {
+        c.frf_static = frf_matches_statics(&rest, &b.name, rng.below(3));
+    }
+    c.conservative = conservative_on_axes(&rest);
+    c.balance = weight_balances(&rest);
+    c
+}
+
 #[derive(Default, Debug)]
 struct Stats {
     generated: usize,
@@ -517,19 +871,27 @@ struct Stats {
     runs: usize,
     results: usize,
     errors: usize,
+    /// Models on which each invariant applied (frf vs statics, conservative eigenvalues).
+    frf_static: usize,
+    conservative: usize,
+    balance: usize,
     findings: Vec<String>,
 }
 
 fn report(st: &Stats) -> String {
     let mut s = format!(
         "{} mutated models: {} rejected by check, {} accepted; {} command runs: {} results, \
-         {} located errors, {} findings",
+         {} located errors; invariants checked: frf = statics on {}, conservative \
+         eigenvalues on {}, weight balance on {} models; {} findings",
         st.generated,
         st.rejected,
         st.models,
         st.runs,
         st.results,
         st.errors,
+        st.frf_static,
+        st.conservative,
+        st.balance,
         st.findings.len()
     );
     for f in st.findings.iter().take(30) {
@@ -603,6 +965,36 @@ fn campaign(seed: u64, models: usize) -> Stats {
                         "model {i} ({base}: {}) driveline {}: {f}",
                         did.join("; "),
                         args.join(" ")
+                    ));
+                }
+            }
+        }
+        // the invariants draw from their own stream, so that the models generated from a
+        // seed stay the ones of the campaigns recorded in docs/reliability.md
+        let mut irng = Rng(seed ^ (i as u64).wrapping_mul(0xA24B_AED4_963E_E407));
+        let c = invariants(&mut irng, &s);
+        for (what, r, n) in [
+            ("frf vs statics", c.frf_static, &mut st.frf_static),
+            (
+                "conservative eigenvalues",
+                c.conservative,
+                &mut st.conservative,
+            ),
+        ] {
+            match r {
+                None => {}
+                Some(Ok(())) => *n += 1,
+                Some(Err(f)) => {
+                    *n += 1;
+                    save_finding(
+                        &format!("seed{seed}-{i}-invariant"),
+                        &xml,
+                        &["(invariant)".to_string(), what.to_string()],
+                        &f,
+                    );
+                    st.findings.push(format!(
+                        "model {i} ({base}: {}) {what}: {f}",
+                        did.join("; ")
                     ));
                 }
             }
