@@ -36,6 +36,7 @@
 //! and its output), to be added to `tests/fuzz_regressions/commands/`, whose files are
 //! replayed by `command_regressions_do_not_panic`.
 
+use driveline::analyses::report::direct_steady_state;
 use driveline::elements::loads::LoadFrame;
 use driveline::io::scenario::{BUILTIN, Scenario};
 use driveline::model::{ElementId, Model, Role, State};
@@ -541,6 +542,7 @@ struct Checked {
     frf_static: Option<Result<(), String>>,
     conservative: Option<Result<(), String>>,
     balance: Option<Result<(), String>>,
+    steady_balance: Option<Result<(), String>>,
 }
 
 /// An invariant that does not apply (`None`); `DRIVELINE_FUZZ_DEBUG` prints why.
@@ -760,11 +762,11 @@ fn conservative_on_axes(s: &ModelSpec) -> Option<Result<(), String>> {
     Some(Ok(()))
 }
 
-/// At rest, the loads the steady-state tables report (bearings and mounts: the force on the
-/// carried body) balance the weight (rigid and flexible bodies) and the constant loads:
-/// `sum F_reported + m g + sum F_loads = 0`. It applies when every element that touches
-/// ground is a bearing or a mount (a prescribed speed or a speed-torque load to ground
-/// carries no force; a joint's reaction is not in the table). Tolerance 1e-6 of the largest
+/// At rest, the forces that the elements on ground report (bearings, shaft-line supports,
+/// mounts, couplings from a fixed machine: the force on the carried body) balance the weight
+/// (rigid and flexible bodies) and the constant loads: `sum F_reported + m g + sum F_loads
+/// = 0`. It applies when every element on ground reports its force (a prescribed speed or a
+/// speed-torque law to ground carries torque only; a fixed joint reports no reaction yet). Tolerance 1e-6 of the largest
 /// force involved: the statics converge to 1e-12 m against stiffnesses up to 1e12 N/m.
 fn weight_balances(s: &ModelSpec) -> Option<Result<(), String>> {
     // a force in a body's axes turns with the body's (small) static rotation; torques do not
@@ -782,35 +784,46 @@ fn weight_balances(s: &ModelSpec) -> Option<Result<(), String>> {
         return None;
     }
     let (model, x0) = statics(s)?;
+    balance_at(s, &model, &x0)
+}
+
+/// The balance of [`weight_balances`] at any state whose bodies do not accelerate (a static
+/// equilibrium, or a steady state spinning about axes through the centres of mass; speed
+/// laws load the line with torques only).
+fn balance_at(s: &ModelSpec, model: &Model, x0: &State) -> Option<Result<(), String>> {
     let params = model.params();
     let mut sum = nalgebra::Vector3::zeros();
     let mut scale = 0.0f64;
     for (i, e) in model.elements().iter().enumerate() {
         let id = ElementId(i);
-        if !model.layout(id).marker_group.iter().any(|g| g.is_none()) {
+        // on ground: a marker on ground, or no marker at all (a support holding a flexible
+        // body's coordinates; the superelement itself has none and is not on ground)
+        let markers = &model.layout(id).markers;
+        let grounded = if markers.is_empty() {
+            e.role() != Role::Flexible
+        } else {
+            markers
+                .iter()
+                .any(|m| model.markers()[m.index()].node.is_none())
+        };
+        // a prescribed speed and a speed law to ground carry torques only
+        if !grounded || matches!(e.role(), Role::Prescribed | Role::Load) {
             continue;
         }
-        match e.role() {
-            Role::Bearing | Role::Mount => {
-                let o = model.element_outputs(&params, id, &x0);
-                let get = |k: &str| o.iter().find(|x| x.name == k).map(|x| x.value);
-                let (Some(fx), Some(fy), Some(fz)) =
-                    (get("force_x_n"), get("force_y_n"), get("force_z_n"))
-                else {
-                    return skip(format!("balance: {} has no force outputs", e.name()));
-                };
-                let f = nalgebra::Vector3::new(fx, fy, fz);
-                scale = scale.max(f.norm());
-                sum += f;
-            }
-            Role::Prescribed | Role::Load => {}
-            r => {
-                return skip(format!(
-                    "balance: {} ({r:?}) touches ground, its reaction is not in the tables",
-                    e.name()
-                ));
-            }
+        let o = model.element_outputs(&params, id, x0);
+        let get = |k: &str| o.iter().find(|x| x.name == k).map(|x| x.value);
+        // a support that holds only lateral coordinates reports only those
+        let (fx, fy, fz) = (get("force_x_n"), get("force_y_n"), get("force_z_n"));
+        if fx.is_none() && fy.is_none() && fz.is_none() {
+            return skip(format!(
+                "balance: {} ({:?}) touches ground and reports no force",
+                e.name(),
+                e.role()
+            ));
         }
+        let f = nalgebra::Vector3::new(fx.unwrap_or(0.0), fy.unwrap_or(0.0), fz.unwrap_or(0.0));
+        scale = scale.max(f.norm());
+        sum += f;
     }
     let Ok(masses) = flexible_body_masses(s) else {
         return skip("balance: no flexible-body masses");
@@ -851,6 +864,20 @@ fn weight_balances(s: &ModelSpec) -> Option<Result<(), String>> {
     })
 }
 
+/// The balance of [`weight_balances`] at the direct steady state (what `steady` reports),
+/// where the solver finds one.
+fn steady_balances(s: &ModelSpec) -> Option<Result<(), String>> {
+    let model = driveline::analyses::chock::builder(s)
+        .ok()?
+        .compile()
+        .ok()?;
+    let st = match direct_steady_state(s, &model) {
+        Ok(st) => st,
+        Err(e) => return skip(format!("steady: {e}")),
+    };
+    balance_at(s, &model, &st.state)
+}
+
 /// Run the invariants on one accepted model.
 fn invariants(rng: &mut Rng, s: &ModelSpec) -> Checked {
     let rest = at_rest(s);
@@ -860,6 +887,7 @@ fn invariants(rng: &mut Rng, s: &ModelSpec) -> Checked {
     }
     c.conservative = conservative_on_axes(&rest);
     c.balance = weight_balances(&rest);
+    c.steady_balance = steady_balances(s);
     c
 }
 
@@ -875,6 +903,7 @@ struct Stats {
     frf_static: usize,
     conservative: usize,
     balance: usize,
+    steady_balance: usize,
     findings: Vec<String>,
 }
 
@@ -882,7 +911,8 @@ fn report(st: &Stats) -> String {
     let mut s = format!(
         "{} mutated models: {} rejected by check, {} accepted; {} command runs: {} results, \
          {} located errors; invariants checked: frf = statics on {}, conservative \
-         eigenvalues on {}, weight balance on {} models; {} findings",
+         eigenvalues on {}, weight balance at rest on {} and in the steady state on {} \
+         models; {} findings",
         st.generated,
         st.rejected,
         st.models,
@@ -892,6 +922,7 @@ fn report(st: &Stats) -> String {
         st.frf_static,
         st.conservative,
         st.balance,
+        st.steady_balance,
         st.findings.len()
     );
     for f in st.findings.iter().take(30) {
@@ -979,6 +1010,12 @@ fn campaign(seed: u64, models: usize) -> Stats {
                 "conservative eigenvalues",
                 c.conservative,
                 &mut st.conservative,
+            ),
+            ("weight balance at rest", c.balance, &mut st.balance),
+            (
+                "weight balance in the steady state",
+                c.steady_balance,
+                &mut st.steady_balance,
             ),
         ] {
             match r {
