@@ -5,13 +5,16 @@
 //! inertia, lengths, speeds, ...), a beam-line segment's diameters, modulus or density
 //! scaled, an element removed, or duplicated under a new name, the initial speeds zeroed or
 //! reversed, a prescribed speed zeroed or reversed, a beam line shortened or stretched, a
-//! flexible body's interface moved to `ground` (a clamped end). The analysis end time is cut
+//! flexible body's interface moved to `ground` (a clamped end); a third of the models also
+//! get a structural mutation (a body grounded by a fixed joint or freed of its joints, a
+//! joint's kind swapped, a mount moved). The analysis end time is cut
 //! to 20 steps (so `run` is a few steps) and the mutated spec is written with the project's
 //! writer (`ModelSpec::to_xml`); only files that `driveline check` accepts are kept.
 //!
 //! On each kept model the built binary runs `steady`, `run`, `modes`, `campbell` at two
 //! speeds, `frf` at two frequencies, `tmm` (the torsional chain, and each beam line in
-//! torsion and bending), `align` and, on a model with mounts, `synthesize` with 10
+//! torsion and bending), `align`, `sweep` of the first in-line torsional stiffness (x0.5,
+//! x2) and, on a model with mounts, `synthesize` with 10
 //! evaluations, every one with `--json` and a 20 s limit (the child is killed after it).
 //! A run must exit 0 with a JSON document on stdout, or exit 1 with an `error:` message on
 //! stderr that names the file or a `--flag`. Findings: exit 101 (a panic) or any other code,
@@ -46,8 +49,8 @@ use driveline::solvers::modal::{ModalMethod, ModalOptions};
 use driveline::solvers::statics::StaticOptions;
 use driveline::spec::attributes::{Item, set_item};
 use driveline::spec::{
-    FlanksSpec, FlexModelSpec, GROUND, LoadFrameSpec, LoadKind, LoadSpec, ModelSpec, Pose,
-    flexible_body_masses,
+    FlanksSpec, FlexModelSpec, GROUND, JointKind, JointSpec, LoadFrameSpec, LoadKind, LoadSpec,
+    ModelSpec, Pose, flexible_body_masses,
 };
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -379,6 +382,49 @@ fn mutate(rng: &mut Rng, s: &mut ModelSpec) -> Option<String> {
     }
 }
 
+/// One structural mutation of `s` (drawn from its own stream, see `campaign`): a body
+/// grounded by a fixed joint at its pose, a body freed of its joints, a joint's kind
+/// swapped (fixed and revolute), or a mount moved in its body's frame.
+fn restructure(rng: &mut Rng, s: &mut ModelSpec) -> Option<String> {
+    match rng.below(4) {
+        0 => {
+            let b = s.bodies.get(rng.below(s.bodies.len()))?;
+            let mut j = JointSpec::fixed(&format!("{}_grounded", b.name), GROUND, &b.name);
+            j.origin = b.pose;
+            let what = format!("body {} grounded", b.name);
+            s.joints.push(j);
+            Some(what)
+        }
+        1 => {
+            let b = s.bodies.get(rng.below(s.bodies.len()))?.name.clone();
+            let n = s.joints.len();
+            s.joints.retain(|j| j.child != b);
+            (s.joints.len() < n).then(|| format!("body {b} freed of its joints"))
+        }
+        2 => {
+            let n = s.joints.len();
+            let j = s.joints.get_mut(rng.below(n))?;
+            j.kind = match j.kind {
+                JointKind::Fixed => JointKind::Revolute,
+                JointKind::Revolute => JointKind::Fixed,
+            };
+            Some(format!("joint {} now {:?}", j.name, j.kind))
+        }
+        _ => {
+            let n = s.mounts.len();
+            let m = s.mounts.get_mut(rng.below(n))?;
+            let d = [0.01, 0.1, 1.0][rng.below(3)];
+            let k = rng.below(3);
+            m.position[k] += if rng.below(2) == 0 { d } else { -d };
+            Some(format!(
+                "mount {} moved {d} m along {}",
+                m.name,
+                ["x", "y", "z"][k]
+            ))
+        }
+    }
+}
+
 /// What one command run did.
 #[derive(Debug, PartialEq)]
 enum Outcome {
@@ -460,6 +506,15 @@ fn non_finite_word(text: &str) -> Option<&str> {
         .find(|w| matches!(w.to_ascii_lowercase().as_str(), "nan" | "inf" | "infinity"))
 }
 
+/// `NAME.ATTRIBUTE` and the value of the first of `items` whose `attribute` is positive.
+fn first_positive<T: Item>(items: &[T], attribute: &str) -> Option<(String, f64)> {
+    items.iter().find_map(|it| {
+        let a = it.attributes().into_iter().find(|a| a.name == attribute)?;
+        let v = (a.get)(it);
+        (v > 0.0).then(|| (format!("{}.{attribute}", it.item_name()), v))
+    })
+}
+
 /// The command lines to run on a model written to `file` (all with `--json`).
 fn commands(rng: &mut Rng, s: &ModelSpec, file: &str) -> Vec<Vec<String>> {
     let f = file.to_string();
@@ -518,6 +573,26 @@ fn commands(rng: &mut Rng, s: &ModelSpec, file: &str) -> Vec<Vec<String>> {
     }
     if names.is_empty() {
         out.push(["align", &f, "--json"].map(String::from).to_vec());
+    }
+    // `sweep` of an in-line torsional stiffness (no draw from `rng`: the models of a seed
+    // stay those of earlier campaigns)
+    let sweep = first_positive(&s.couplings, "torsional_stiffness")
+        .or_else(|| first_positive(&s.torsional_springs, "stiffness"));
+    if let Some((p, v)) = sweep {
+        out.push(
+            [
+                "sweep".to_string(),
+                f.clone(),
+                "--param".into(),
+                p,
+                "--values".into(),
+                format!("{:e},{:e}", 0.5 * v, 2.0 * v),
+                "--modes".into(),
+                "3".into(),
+                "--json".into(),
+            ]
+            .to_vec(),
+        );
     }
     if !s.mounts.is_empty() {
         out.push(
@@ -667,8 +742,12 @@ fn frf_matches_statics(s: &ModelSpec, body: &str, dir: usize) -> Option<Result<(
         .ok()?;
     let y: Vec<f64> = h.responses.iter().map(|c| c.values[0].re).collect();
     let big = y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-    if !(big.is_finite() && big > 0.0) {
-        return None;
+    // below 1e-14 m/N (a stiffness beyond 1e14 N/m, far above any element's) the force goes
+    // to ground through constraints and the response is round-off
+    if !(big.is_finite() && big > 1e-14) {
+        return skip(format!(
+            "frf vs statics: a force on {body} moves nothing ({big:.1e} m/N)"
+        ));
     }
     let eps = 1e-7 / big;
     let probe = |f: f64| {
@@ -688,6 +767,21 @@ fn frf_matches_statics(s: &ModelSpec, body: &str, dir: usize) -> Option<Result<(
         statics(&p).map(|(m, x)| translations(&m, &x))
     };
     let (plus, minus) = (probe(eps)?, probe(-eps)?);
+    let x = translations(&model, &x0);
+    // one-sided slopes that disagree: the static response has a kink here (a mesh with both
+    // flanks and no backlash engages one flank each way), where any linearisation is a
+    // one-sided choice
+    let kink = plus
+        .iter()
+        .zip(&minus)
+        .zip(&x)
+        .map(|((p, m), x)| ((p - x) - (x - m)).abs() / eps)
+        .fold(0.0f64, f64::max);
+    if kink > 1e-3 * big {
+        return skip(format!(
+            "frf vs statics: the static response to a force on {body} has a kink at rest"
+        ));
+    }
     let worst = plus
         .iter()
         .zip(&minus)
@@ -960,6 +1054,14 @@ fn campaign(seed: u64, models: usize) -> Stats {
             if let Some(d) = mutate(&mut rng, &mut s) {
                 did.push(d);
             }
+        }
+        // a third of the models also get a structural mutation, from a stream of its own so
+        // that the main stream (and the models of earlier campaigns' indices) is unchanged
+        let mut srng = Rng(seed ^ (i as u64).wrapping_mul(0x9FB2_1C65_1E98_DF25));
+        if srng.below(3) == 0
+            && let Some(d) = restructure(&mut srng, &mut s)
+        {
+            did.push(d);
         }
         // `run` is a few steps
         s.analysis.end_time = s.analysis.end_time.min(20.0 * s.analysis.step);
