@@ -43,11 +43,21 @@ fn mass_factor(lin: &LinearModel) -> Result<Mat<f64>, LinearError> {
 }
 
 /// `(s, y)` pairs of the undamped problem (s = i w, or real for negative w^2).
-pub(super) fn undamped_eigen(lin: &LinearModel) -> Result<Vec<(C64, Vec<C64>)>, LinearError> {
+/// With `s_max` (rad/s) on a large model, only (at least) the modes with `w <= s_max`, by
+/// the Krylov iteration on the first-order form with no damping.
+pub(super) fn undamped_eigen(
+    lin: &LinearModel,
+    s_max: Option<f64>,
+) -> Result<Vec<(C64, Vec<C64>)>, LinearError> {
     let l = mass_factor(lin)?;
     let k = lin.reduced_stiffness();
     let n = k.nrows();
     let ks = Mat::from_fn(n, n, |i, j| 0.5 * (k[(i, j)] + k[(j, i)]));
+    if let Some(s_max) = s_max.filter(|s| n >= KRYLOV_FROM && *s > 0.0)
+        && let Some(found) = undamped_low(&l, &ks, s_max)
+    {
+        return Ok(found);
+    }
     let ms = {
         let m = lin.reduced_mass();
         Mat::from_fn(n, n, |i, j| 0.5 * (m[(i, j)] + m[(j, i)]))
@@ -82,6 +92,52 @@ pub(super) fn undamped_eigen(lin: &LinearModel) -> Result<Vec<(C64, Vec<C64>)>, 
         .collect())
 }
 
+/// The undamped modes with `w <= s_max` of `K_s y = w^2 M y` (`M = L L^T`) from the
+/// first-order Krylov iteration with `C = 0` (`s = +-i w`); each shape made real (the
+/// eigenvector of a real symmetric problem, up to a complex factor).
+fn undamped_low(l: &Mat<f64>, ks: &Mat<f64>, s_max: f64) -> Option<Vec<(C64, Vec<C64>)>> {
+    let n = ks.nrows();
+    let mut d = ks.clone();
+    l.solve_lower_triangular_in_place(d.as_mut());
+    let mut t = d.transpose().to_owned();
+    l.solve_lower_triangular_in_place(t.as_mut());
+    let kt = Mat::from_fn(n, n, |i, j| 0.5 * (t[(i, j)] + t[(j, i)]));
+    let kmax = kt.norm_max();
+    let w0 = if kmax > 0.0 { kmax.sqrt() } else { 1.0 };
+    let pairs = super::krylov::low_eigen(&kt, &Mat::zeros(n, n), w0, s_max)?;
+    let mut y = Mat::<f64>::zeros(n, pairs.len());
+    let mut out_s = Vec::with_capacity(pairs.len());
+    for (c, (s, u)) in pairs.iter().enumerate() {
+        let w2 = -(s * s).re;
+        out_s.push(if w2 >= 0.0 {
+            C64::new(0.0, w2.sqrt())
+        } else {
+            C64::new((-w2).sqrt(), 0.0)
+        });
+        let big = u[..n]
+            .iter()
+            .copied()
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .unwrap_or(C64::new(1.0, 0.0));
+        let phase = if big.norm() > 0.0 {
+            big.conj() / big.norm()
+        } else {
+            C64::new(1.0, 0.0)
+        };
+        for r in 0..n {
+            y[(r, c)] = (u[r] * phase).re;
+        }
+    }
+    l.transpose().solve_upper_triangular_in_place(y.as_mut());
+    Some(
+        out_s
+            .into_iter()
+            .enumerate()
+            .map(|(c, s)| (s, (0..n).map(|r| C64::new(y[(r, c)], 0.0)).collect()))
+            .collect(),
+    )
+}
+
 /// An M-orthonormal basis of the rigid-mode shapes accepted so far.
 #[derive(Default)]
 pub(super) struct RigidBasis {
@@ -113,17 +169,18 @@ impl RigidBasis {
     }
 }
 
-/// `(s, y)` of the damped first-order problem: one per conjugate pair, every real one, and
-/// every eigenvalue below `rigid_s` (rad/s; deduplicated by the caller).
-pub(super) fn damped_eigen(
-    lin: &LinearModel,
-    rigid_s: f64,
-) -> Result<Vec<(C64, Vec<C64>)>, LinearError> {
+/// The blocks of the first-order problem: the mass factor `L`, `K~ = L^-1 K L^-T`,
+/// `C~ = L^-1 C L^-T`, and the scale `w0` (rad/s) that balances the state matrix
+/// `A = [[0, w0 I], [-K~/w0, -C~]]` (state `[u; u' / w0]`, `u = L^T y`).
+struct FirstOrder {
+    l: Mat<f64>,
+    kt: Mat<f64>,
+    ct: Mat<f64>,
+    w0: f64,
+}
+
+fn first_order(lin: &LinearModel) -> Result<FirstOrder, LinearError> {
     let l = mass_factor(lin)?;
-    let n = l.nrows();
-    if n == 0 {
-        return Ok(Vec::new());
-    }
     let sandwich = |a: &Mat<f64>| {
         let mut d = a.clone();
         l.solve_lower_triangular_in_place(d.as_mut());
@@ -139,41 +196,59 @@ pub(super) fn damped_eigen(
     } else {
         ct.norm_max().max(1.0)
     };
-    let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-        (true, true) => 0.0,
-        (true, false) => {
-            if j - n == i {
-                w0
-            } else {
-                0.0
-            }
+    Ok(FirstOrder { l, kt, ct, w0 })
+}
+
+/// Reduced size above which the modes below a frequency limit come from the block
+/// shift-invert Arnoldi iteration ([`super::krylov`]) rather than the dense solve: the dense
+/// solve costs about 25 (2n)^3 flops, 1 s at n = 400 on one core.
+const KRYLOV_FROM: usize = 400;
+
+/// `(s, y)` of the damped first-order problem: one per conjugate pair, every real one, and
+/// every eigenvalue below `rigid_s` (rad/s; deduplicated by the caller). With `s_max`
+/// (rad/s) on a large model, only (at least) those with `|s| <= s_max`.
+pub(super) fn damped_eigen(
+    lin: &LinearModel,
+    rigid_s: f64,
+    s_max: Option<f64>,
+) -> Result<Vec<(C64, Vec<C64>)>, LinearError> {
+    let fo = first_order(lin)?;
+    let n = fo.l.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let found = match s_max {
+        Some(s_max) if n >= KRYLOV_FROM && s_max > 0.0 => {
+            super::krylov::low_eigen(&fo.kt, &fo.ct, fo.w0, s_max.max(2.0 * rigid_s))
         }
-        (false, true) => -kt[(i - n, j)] / w0,
-        (false, false) => -ct[(i - n, j - n)],
-    });
-    let e = a
-        .eigen()
-        .map_err(|e| LinearError::Eigen(format!("state-space eigen: {e:?}")))?;
-    let (sv, u) = (e.S(), e.U());
-    let smax = (0..2 * n).map(|i| sv[i].norm()).fold(0.0f64, f64::max);
+        _ => None,
+    };
+    let pairs: Vec<(C64, Vec<C64>)> = match found {
+        Some(p) => p,
+        None => dense_first_order(&fo)?,
+    };
+    // the spectrum's scale, for what counts as real: the dense solve's largest |s|, or the
+    // balancing scale w0 (about the largest natural frequency) for the partial set
+    let smax = pairs.iter().map(|(s, _)| s.norm()).fold(fo.w0, f64::max);
     let tol_im = 1e-12 * smax.max(1.0);
-    let keep: Vec<usize> = (0..2 * n)
-        .filter(|&i| sv[i].im > -tol_im || sv[i].norm() < rigid_s)
+    let keep: Vec<&(C64, Vec<C64>)> = pairs
+        .iter()
+        .filter(|(s, _)| s.im > -tol_im || s.norm() < rigid_s)
         .collect();
-    // y = L^-T z, real and imaginary parts together
+    // y = L^-T u, real and imaginary parts together
     let mut z = Mat::<f64>::zeros(n, 2 * keep.len());
-    for (c, &i) in keep.iter().enumerate() {
+    for (c, (_, u)) in keep.iter().enumerate() {
         for r in 0..n {
-            z[(r, 2 * c)] = u[(r, i)].re;
-            z[(r, 2 * c + 1)] = u[(r, i)].im;
+            z[(r, 2 * c)] = u[r].re;
+            z[(r, 2 * c + 1)] = u[r].im;
         }
     }
-    l.transpose().solve_upper_triangular_in_place(z.as_mut());
+    fo.l.transpose().solve_upper_triangular_in_place(z.as_mut());
     Ok(keep
         .iter()
         .enumerate()
-        .map(|(c, &i)| {
-            let mut s = C64::new(sv[i].re, sv[i].im);
+        .map(|(c, (s, _))| {
+            let mut s = *s;
             if s.im.abs() <= tol_im || s.norm() < rigid_s {
                 s.im = s.im.abs();
             }
@@ -184,6 +259,38 @@ pub(super) fn damped_eigen(
                 s,
                 (0..n)
                     .map(|r| C64::new(z[(r, 2 * c)], z[(r, 2 * c + 1)]))
+                    .collect(),
+            )
+        })
+        .collect())
+}
+
+/// Every eigenpair `(s, u)` of the first-order matrix by the dense solver (`u`: the
+/// displacement half of the eigenvector).
+fn dense_first_order(fo: &FirstOrder) -> Result<Vec<(C64, Vec<C64>)>, LinearError> {
+    let (n, w0) = (fo.kt.nrows(), fo.w0);
+    let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+        (true, true) => 0.0,
+        (true, false) => {
+            if j - n == i {
+                w0
+            } else {
+                0.0
+            }
+        }
+        (false, true) => -fo.kt[(i - n, j)] / w0,
+        (false, false) => -fo.ct[(i - n, j - n)],
+    });
+    let e = a
+        .eigen()
+        .map_err(|e| LinearError::Eigen(format!("state-space eigen: {e:?}")))?;
+    let (sv, u) = (e.S(), e.U());
+    Ok((0..2 * n)
+        .map(|i| {
+            (
+                C64::new(sv[i].re, sv[i].im),
+                (0..n)
+                    .map(|r| C64::new(u[(r, i)].re, u[(r, i)].im))
                     .collect(),
             )
         })

@@ -50,6 +50,7 @@
 //! ```
 
 mod eigen;
+mod krylov;
 mod shapes;
 
 pub(crate) use shapes::{ShapeContext, mat_vec};
@@ -311,9 +312,10 @@ pub(crate) fn modes(lin: &LinearModel, opts: &ModalOptions) -> Result<ModeSet, L
         m => m,
     };
     let rigid_s = 2.0 * PI * opts.rigid_tolerance_hz;
+    let s_max = opts.max_frequency_hz.map(|f| 2.0 * PI * f);
     let raw = match method {
-        ModalMethod::Undamped => undamped_eigen(lin)?,
-        _ => damped_eigen(lin, rigid_s)?,
+        ModalMethod::Undamped => undamped_eigen(lin, s_max)?,
+        _ => damped_eigen(lin, rigid_s, s_max)?,
     };
     let ctx = ShapeContext::new(lin, opts);
     let mut out = Vec::with_capacity(raw.len());
