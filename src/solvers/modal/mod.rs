@@ -50,6 +50,7 @@
 //! ```
 
 mod eigen;
+mod krylov;
 mod physical;
 mod shapes;
 
@@ -538,9 +539,10 @@ pub(crate) fn modes(
         m => m,
     };
     let rigid_s = 2.0 * PI * opts.rigid_tolerance_hz;
+    let s_max = opts.max_frequency_hz.map(|f| 2.0 * PI * f);
     let raw = match method {
-        ModalMethod::Undamped => undamped_eigen(lin)?,
-        _ => damped_eigen(lin, rigid_s)?,
+        ModalMethod::Undamped => undamped_eigen(lin, s_max)?,
+        _ => damped_eigen(lin, rigid_s, s_max)?,
     };
     let ctx = ShapeContext::new(lin, opts, map);
     let mut out = Vec::with_capacity(raw.len());
