@@ -845,7 +845,10 @@ fn conservative_on_axes(s: &ModelSpec) -> Option<Result<(), String>> {
         .filter(|m| m.eigenvalue.norm() > 1e-6 * top)
     {
         let (re, im) = (m.eigenvalue.re.abs(), m.eigenvalue.im.abs());
-        if re.min(im) > 1e-6 * re.hypot(im) {
+        // a pair +-i w near zero comes from a nearly defective block of the first-order
+        // form: round-off moves it by about eps |s|max^2 / w, not eps |s|max
+        let near_zero = 1e3 * f64::EPSILON * top * top / re.hypot(im);
+        if re.min(im) > 1e-6 * re.hypot(im) + near_zero {
             return Some(Err(format!(
                 "an undamped model at rest with symmetric stiffness has the eigenvalue \
                  {:.6e} {:+.6e}i, off both axes",

@@ -104,6 +104,9 @@ fn undamped_low(l: &Mat<f64>, ks: &Mat<f64>, s_max: f64) -> Option<Vec<(C64, Vec
     let kt = Mat::from_fn(n, n, |i, j| 0.5 * (t[(i, j)] + t[(j, i)]));
     let kmax = kt.norm_max();
     let w0 = if kmax > 0.0 { kmax.sqrt() } else { 1.0 };
+    if !krylov_pays(&kt, s_max) {
+        return None;
+    }
     let pairs = super::krylov::low_eigen(&kt, &Mat::zeros(n, n), w0, s_max)?;
     let mut y = Mat::<f64>::zeros(n, pairs.len());
     let mut out_s = Vec::with_capacity(pairs.len());
@@ -204,6 +207,23 @@ fn first_order(lin: &LinearModel) -> Result<FirstOrder, LinearError> {
 /// solve costs about 25 (2n)^3 flops, 1 s at n = 400 on one core.
 const KRYLOV_FROM: usize = 400;
 
+/// Whether the Krylov iteration beats the dense solve: it needs a space of about twice the
+/// eigenvalues it finds (both of each conjugate pair), and its full reorthogonalisation
+/// and Ritz solves grow with the square and cube of that, so it pays while the modes below
+/// the limit are a small part of the spectrum. Their number is that of the undamped
+/// problem (Sylvester: the eigenvalues of `K~` below `(1.2 s_max)^2`, from a symmetric
+/// eigenvalue solve, about a twentieth of the dense first-order cost); damping moves
+/// eigenvalues, not their count, much.
+fn krylov_pays(kt: &Mat<f64>, s_max: f64) -> bool {
+    let n = kt.nrows();
+    let ks = Mat::from_fn(n, n, |i, j| 0.5 * (kt[(i, j)] + kt[(j, i)]));
+    let Ok(w2) = ks.self_adjoint_eigenvalues(Side::Lower) else {
+        return false;
+    };
+    let below = w2.iter().filter(|&&v| v <= (1.2 * s_max).powi(2)).count();
+    4 * below + 64 < 2 * (2 * n) / 3
+}
+
 /// `(s, y)` of the damped first-order problem: one per conjugate pair, every real one, and
 /// every eigenvalue below `rigid_s` (rad/s; deduplicated by the caller). With `s_max`
 /// (rad/s) on a large model, only (at least) those with `|s| <= s_max`.
@@ -218,7 +238,7 @@ pub(super) fn damped_eigen(
         return Ok(Vec::new());
     }
     let found = match s_max {
-        Some(s_max) if n >= KRYLOV_FROM && s_max > 0.0 => {
+        Some(s_max) if n >= KRYLOV_FROM && s_max > 0.0 && krylov_pays(&fo.kt, s_max) => {
             super::krylov::low_eigen(&fo.kt, &fo.ct, fo.w0, s_max.max(2.0 * rigid_s))
         }
         _ => None,
