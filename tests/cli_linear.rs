@@ -288,3 +288,130 @@ fn bad_input_is_a_typed_error_not_a_panic() {
         "max_evaluations must be at least 10",
     );
 }
+
+/// The gear pair with its brake as a propeller law (`P_max / w_max = T0`, `w_max = w0`: the
+/// same quadratic torque), `blades` = `blades` (or none), written into `d`.
+fn propeller_gear_pair(d: &std::path::Path, blades: Option<&str>) -> String {
+    let src = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/gear_pair.urdf"),
+    )
+    .unwrap();
+    let quadratic =
+        r#"<load name="brake" type="quadratic" link="gear" t0="40 kN m" w0="100 rad/s"/>"#;
+    assert!(src.contains(quadratic));
+    let b = blades
+        .map(|b| format!(r#" blades="{b}""#))
+        .unwrap_or_default();
+    let propeller = format!(
+        r#"<load name="brake" type="propeller" link="gear" p_max="4 MW" w_max="100 rad/s"{b}/>"#
+    );
+    std::fs::create_dir_all(d).unwrap();
+    let f = d.join(format!("propeller_{}.urdf", blades.unwrap_or("none")));
+    std::fs::write(&f, src.replace(quadratic, &propeller)).unwrap();
+    f.to_string_lossy().into_owned()
+}
+
+#[test]
+fn blade_order_is_the_propeller_blade_count_times_its_body() {
+    let d = tmp("blades");
+    let f = propeller_gear_pair(&d, Some("4"));
+    let campbell = |orders: &str| {
+        json(&[
+            "campbell",
+            &f,
+            "--rpm",
+            "0:6000:13",
+            "--below",
+            "300",
+            "--orders",
+            orders,
+            "--json",
+        ])
+    };
+    let (blades, four) = (campbell("blades*gear"), campbell("4*gear"));
+    let o = &blades["campbell"]["orders"][0]["order"];
+    assert_eq!(o["body"], "gear");
+    assert_eq!(o["multiple"], 4.0);
+    let crit = |v: &serde_json::Value| -> Vec<(f64, f64, u64)> {
+        v["campbell"]["critical_speeds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| {
+                (
+                    c["speed_rpm"].as_f64().unwrap(),
+                    c["frequency_hz"].as_f64().unwrap(),
+                    c["track"].as_u64().unwrap(),
+                )
+            })
+            .collect()
+    };
+    let (cb, c4) = (crit(&blades), crit(&four));
+    assert!(!cb.is_empty(), "no crossing of the blade order");
+    assert_eq!(cb, c4);
+    assert_eq!(
+        blades["campbell"]["orders"][0]["frequencies_hz"],
+        four["campbell"]["orders"][0]["frequencies_hz"]
+    );
+    // a propeller load without a blade count, and a body without a propeller load
+    let none = propeller_gear_pair(&d, None);
+    fails(
+        &[
+            "campbell",
+            &none,
+            "--rpm",
+            "0:600:3",
+            "--orders",
+            "blades*gear",
+        ],
+        r#"--orders 'blades*gear': the <load type="propeller"> of 'gear' ('brake') has no blade count: add blades="N" to it, or write the count, e.g. 4*gear"#,
+    );
+    fails(
+        &[
+            "campbell",
+            &f,
+            "--rpm",
+            "0:600:3",
+            "--orders",
+            "blades*pinion",
+        ],
+        r#"--orders 'blades*pinion': no <load type="propeller"> acts on 'pinion'"#,
+    );
+    fails(
+        &[
+            "campbell",
+            &f,
+            "--rpm",
+            "0:600:3",
+            "--orders",
+            "blades*nobody",
+        ],
+        "--orders 'blades*nobody': no body 'nobody'",
+    );
+    // a blade count that is not an integer >= 1: located at the load's line
+    let line = std::fs::read_to_string(&f)
+        .unwrap()
+        .lines()
+        .position(|l| l.contains(r#"type="propeller""#))
+        .unwrap()
+        + 1;
+    for bad in ["0", "2.5", "-4", "four"] {
+        let g = propeller_gear_pair(&d, Some(bad));
+        fails(
+            &[
+                "campbell",
+                &g,
+                "--rpm",
+                "0:600:3",
+                "--orders",
+                "blades*gear",
+            ],
+            &format!("{g}:{line}:"),
+        );
+        fails(
+            &["check", &g],
+            &format!("attribute 'blades': '{bad}' is not a blade count (an integer >= 1)"),
+        );
+    }
+    std::fs::remove_dir_all(&d).ok();
+}

@@ -627,6 +627,7 @@ fn gearbox_drive_and_propeller_law() {
                 law: TorqueLawSpec::Propeller {
                     p_max: P_MAX,
                     w_max: W_MAX,
+                    blades: None,
                 },
             }
         );

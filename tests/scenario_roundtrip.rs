@@ -103,3 +103,55 @@ fn a_spec_built_in_code_with_unplaced_joints_round_trips() {
     let back = Scenario::from_xml(&xml, "code", None).unwrap().spec;
     assert_eq!(s, back, "{xml}");
 }
+
+#[test]
+fn a_propeller_blade_count_round_trips_and_is_left_out_when_absent() {
+    use driveline::spec::{LoadKind, TorqueLawSpec};
+    let f = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/feature_tour.urdf");
+    let src = std::fs::read_to_string(&f).unwrap();
+    let plain =
+        r#"<load name="propeller" type="propeller" link="shaft" p_max="44 MW" w_max="140 rpm"/>"#;
+    assert!(src.contains(plain));
+    let blades = |s: &ModelSpec| {
+        s.loads
+            .iter()
+            .find_map(|l| match &l.kind {
+                LoadKind::SpeedTorque {
+                    law: TorqueLawSpec::Propeller { blades, .. },
+                    ..
+                } => Some(*blades),
+                _ => None,
+            })
+            .unwrap()
+    };
+    let root = f.parent().map(Path::to_path_buf);
+    // absent: none, and none written
+    let a = Scenario::from_xml(&src, "tour", root.clone()).unwrap();
+    assert_eq!(blades(&a.spec), None);
+    assert!(!a.spec.to_xml().contains("blades"));
+    assert!(!serde_json::to_string(&a.spec).unwrap().contains("blades"));
+    // given: kept through XML and JSON
+    let with = src.replace(plain, &plain.replace("/>", r#" blades="5"/>"#));
+    let a = Scenario::from_xml(&with, "tour", root.clone()).unwrap();
+    assert_eq!(blades(&a.spec), Some(5));
+    let xml = a.spec.to_xml();
+    assert!(xml.contains(r#"blades="5""#), "{xml}");
+    let b = Scenario::from_xml(&xml, "written", root).unwrap();
+    assert_eq!(a.spec, b.spec);
+    assert_eq!(xml, b.spec.to_xml());
+    let c: ModelSpec = serde_json::from_str(&serde_json::to_string(&a.spec).unwrap()).unwrap();
+    assert_eq!(a.spec, c);
+    // a spec built in code with blades 0 fails validation
+    let mut bad = a.spec.clone();
+    for l in &mut bad.loads {
+        if let LoadKind::SpeedTorque {
+            law: TorqueLawSpec::Propeller { blades, .. },
+            ..
+        } = &mut l.kind
+        {
+            *blades = Some(0);
+        }
+    }
+    let err = bad.validate().unwrap_err().to_string();
+    assert!(err.contains("blades must be an integer >= 1"), "{err}");
+}

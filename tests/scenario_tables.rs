@@ -145,6 +145,7 @@ fn alternatives(tag: &str) -> &'static [&'static str] {
             "ring_poisson",
         ],
         "flexible_body" => &["modes", "cutoff_frequency"],
+        "load" => &["blades"],
         "prescribed_speed" => &["speed"],
         "analysis" => &[
             "settle_window",

@@ -29,9 +29,9 @@ pub struct CampbellArgs {
     #[arg(long, value_name = "HZ", default_value_t = 500.0)]
     pub below: f64,
     /// Excitation orders, comma-separated: `N` (N times the reference body's speed),
-    /// `N*BODY` (N times BODY's speed), `blades*BODY` (the blade count of a propeller
-    /// body), `mesh:NAME` (tooth-passing order of gear mesh NAME: pinion teeth times the
-    /// pinion's speed). Default: `1,2`.
+    /// `N*BODY` (N times BODY's speed), `blades*BODY` (the `blades` count of the
+    /// `<load type="propeller">` on BODY times BODY's speed), `mesh:NAME` (tooth-passing
+    /// order of gear mesh NAME: pinion teeth times the pinion's speed). Default: `1,2`.
     #[arg(long, value_name = "LIST", value_delimiter = ',')]
     pub orders: Vec<String>,
     /// Print one JSON document on stdout.
@@ -119,13 +119,59 @@ fn parse_order(
         ));
     }
     match item.split_once('*') {
-        Some((n, b)) if n.trim() == "blades" => Err(bad(format!(
-            "the scenario gives no blade count for '{}' (scenarios have no blade attribute yet): write the count, e.g. 4*{}",
-            b.trim(),
-            b.trim()
-        ))),
+        Some((n, b)) if n.trim() == "blades" => {
+            let b = body(b.trim())?;
+            let z = blade_count(sc, &b).map_err(bad)?;
+            Ok(ExcitationOrder {
+                label: format!("blades {z}x {b}"),
+                ..ExcitationOrder::harmonic(&b, f64::from(z))
+            })
+        }
         Some((n, b)) => Ok(ExcitationOrder::harmonic(&body(b.trim())?, multiple(n)?)),
         None => Ok(ExcitationOrder::harmonic(reference, multiple(item)?)),
+    }
+}
+
+/// The blade count of the `<load type="propeller">` acting on `body` (`Err`: why there
+/// is none, for a `blades*BODY` order).
+fn blade_count(sc: &Scenario, body: &str) -> Result<u32, String> {
+    use driveline::spec::{LoadKind, TorqueLawSpec};
+    let propellers: Vec<(&str, Option<u32>)> = sc
+        .spec
+        .loads
+        .iter()
+        .filter(|l| l.body == body)
+        .filter_map(|l| match &l.kind {
+            LoadKind::SpeedTorque {
+                law: TorqueLawSpec::Propeller { blades, .. },
+                ..
+            } => Some((l.name.as_str(), *blades)),
+            _ => None,
+        })
+        .collect();
+    let counts: Vec<u32> = propellers.iter().filter_map(|p| p.1).collect();
+    match (propellers.as_slice(), counts.as_slice()) {
+        ([], _) => Err(format!(
+            "no <load type=\"propeller\"> acts on '{body}' (blades*{body} is the blades=\"N\" of the <load type=\"propeller\"> of {body}): add blades=\"N\" to the propeller load of {body}, or write the count, e.g. 4*{body}"
+        )),
+        (_, []) => Err(format!(
+            "the <load type=\"propeller\"> of '{body}' ('{}') has no blade count: add blades=\"N\" to it, or write the count, e.g. 4*{body}",
+            propellers
+                .iter()
+                .map(|p| p.0)
+                .collect::<Vec<_>>()
+                .join("', '")
+        )),
+        (_, [z, rest @ ..]) if rest.iter().all(|r| r == z) => Ok(*z),
+        _ => Err(format!(
+            "the propeller loads of '{body}' give different blade counts ({}): write the count, e.g. {}*{body}",
+            counts
+                .iter()
+                .map(|z| z.to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            counts[0]
+        )),
     }
 }
 

@@ -450,6 +450,7 @@ impl ReferenceGearbox {
                 law: TorqueLawSpec::Propeller {
                     p_max: P_MAX,
                     w_max: W_MAX,
+                    blades: None,
                 },
             },
         });

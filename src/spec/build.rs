@@ -467,7 +467,7 @@ impl ModelSpec {
             LoadKind::SpeedTorque { reference, law } => {
                 let (m, r) = attach_pair(b, &l.name, &l.body, reference, &pose);
                 let law = match law {
-                    TorqueLawSpec::Propeller { p_max, w_max } => TorqueLaw::Propeller {
+                    TorqueLawSpec::Propeller { p_max, w_max, .. } => TorqueLaw::Propeller {
                         p_max: *p_max,
                         w_max: *w_max,
                     },

@@ -216,6 +216,11 @@ pub enum TorqueLawSpec {
         p_max: f64,
         /// Speed at maximum power (rad/s).
         w_max: f64,
+        /// Blade count (dimensionless, >= 1; `None`: not given). Not part of the torque
+        /// law: it gives the blade-passing excitation order (`campbell --orders
+        /// blades*BODY`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        blades: Option<u32>,
     },
     /// `T = -T0 w |w| / w0^2`.
     Quadratic {

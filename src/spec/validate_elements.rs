@@ -132,6 +132,12 @@ fn check_load(n: &Names<'_>, l: &LoadSpec) -> R {
         if let TorqueLawSpec::Table { speed, torque } = law {
             table(k, &l.name, "torque table", speed, torque)?;
         }
+        if let TorqueLawSpec::Propeller {
+            blades: Some(0), ..
+        } = law
+        {
+            return Err(invalid(k, &l.name, "blades must be an integer >= 1".into()));
+        }
     }
     check_item(l)
 }

@@ -274,6 +274,7 @@ fn load_kind(ty: &str, reference: String) -> LoadKind {
         "propeller" => TorqueLawSpec::Propeller {
             p_max: 0.0,
             w_max: 0.0,
+            blades: None,
         },
         "quadratic" => TorqueLawSpec::Quadratic { t0: 0.0, w0: 0.0 },
         "linear" => TorqueLawSpec::Linear { c: 0.0 },
@@ -298,7 +299,12 @@ pub(super) fn load(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
     let mut allowed = vec!["name", "type", "link"];
     match l.kind {
         LoadKind::Constant { .. } => allowed.extend_from_slice(&["force", "torque", "frame"]),
-        LoadKind::SpeedTorque { .. } => allowed.push("reference"),
+        LoadKind::SpeedTorque { ref law, .. } => {
+            allowed.push("reference");
+            if matches!(law, TorqueLawSpec::Propeller { .. }) {
+                allowed.push("blades");
+            }
+        }
     }
     allowed.extend(names(l.attributes()));
     e.attrs(&allowed)?;
@@ -340,10 +346,29 @@ pub(super) fn load(r: &mut Reader<'_, '_>, e: &El<'_, '_>) -> R<()> {
             )?
             .ok_or_else(|| e.err("a table load needs a <table speed torque> child"))?;
         }
+        LoadKind::SpeedTorque {
+            law: TorqueLawSpec::Propeller { blades, .. },
+            ..
+        } => *blades = blade_count(e)?,
         LoadKind::SpeedTorque { .. } => {}
     }
     r.spec.loads.push(l);
     Ok(())
+}
+
+/// The optional `blades` of `<load type="propeller">`: a count, an integer >= 1 (a
+/// count, so read by hand, like `pinion_teeth`).
+fn blade_count(e: &El<'_, '_>) -> R<Option<u32>> {
+    let Some(t) = e.opt("blades") else {
+        return Ok(None);
+    };
+    match t.trim().parse::<u32>() {
+        Ok(z) if z >= 1 => Ok(Some(z)),
+        _ => Err(e.attr_err(
+            "blades",
+            format!("'{t}' is not a blade count (an integer >= 1)"),
+        )),
+    }
 }
 
 /// `<load>` in plain SI numbers.
@@ -370,6 +395,9 @@ pub(super) fn write_load(l: &LoadSpec) -> X {
                 TorqueLawSpec::Table { speed, torque } => {
                     x.k(X::new("table").v("speed", speed).v("torque", torque))
                 }
+                TorqueLawSpec::Propeller {
+                    blades: Some(z), ..
+                } => x.a("blades", z.to_string()),
                 _ => x,
             }
         }
