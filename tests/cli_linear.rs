@@ -307,7 +307,14 @@ fn propeller_gear_pair(d: &std::path::Path, blades: Option<&str>) -> String {
     );
     std::fs::create_dir_all(d).unwrap();
     let f = d.join(format!("propeller_{}.urdf", blades.unwrap_or("none")));
-    std::fs::write(&f, src.replace(quadratic, &propeller)).unwrap();
+    // nominal speeds (the steady state needs them): 4 : 1, opposite senses
+    let speeds = r#"<initial_velocity link="pinion" linear="0 0 0" angular="400 0 0"/>
+  <initial_velocity link="gear" linear="0 0 0" angular="-100 0 0"/>
+</robot>"#;
+    let text = src
+        .replace(quadratic, &propeller)
+        .replace("</robot>", speeds);
+    std::fs::write(&f, text).unwrap();
     f.to_string_lossy().into_owned()
 }
 
@@ -320,9 +327,9 @@ fn blade_order_is_the_propeller_blade_count_times_its_body() {
             "campbell",
             &f,
             "--rpm",
-            "0:6000:13",
+            "0:60000:13",
             "--below",
-            "300",
+            "1000",
             "--orders",
             orders,
             "--json",
