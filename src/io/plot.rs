@@ -110,6 +110,32 @@ pub fn log10_or_gap(v: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// Draw a PNG of `size` pixels with `draw` and write it to `png_path` only when complete:
+/// the bitmap backend writes on `present`, so it draws to a temporary name (keeping `.png`
+/// for the encoder) that is renamed at the end and removed on failure.
+pub(crate) fn write_png(
+    png_path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, plotters::coord::Shift>) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    let tmp = crate::io::atomic::temporary_name(png_path).with_extension("png");
+    let drawn = {
+        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
+        draw(&root)
+    };
+    if let Err(e) = drawn {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    std::fs::rename(&tmp, png_path).map_err(|source| {
+        let _ = std::fs::remove_file(&tmp);
+        PlotError::Io {
+            path: png_path.to_path_buf(),
+            source,
+        }
+    })
+}
+
 /// Series colours: saturated and dark enough to read on white (Tableau 10 and darker
 /// companions), cycled.
 const COLOURS: [RGBColor; 12] = [
@@ -186,24 +212,8 @@ impl Chart {
             }
         })?;
 
-        // The PNG backend writes the file itself on `present`: draw to the temporary
-        // name and rename, so the target appears only when complete.
-        // (The encoder picks the format from the extension, so the temporary keeps `.png`.)
-        let tmp = crate::io::atomic::temporary_name(&png_path).with_extension("png");
-        let drawn = {
-            let root = BitMapBackend::new(&tmp, (1200, 700)).into_drawing_area();
-            self.draw(&root, &png_path, x_range, y_range)
-        };
-        if let Err(e) = drawn {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(e);
-        }
-        std::fs::rename(&tmp, &png_path).map_err(|source| {
-            let _ = std::fs::remove_file(&tmp);
-            PlotError::Io {
-                path: png_path.clone(),
-                source,
-            }
+        write_png(&png_path, (1200, 700), |root| {
+            self.draw(root, &png_path, x_range, y_range)
         })?;
         Ok([
             svg_path.display().to_string(),

@@ -43,23 +43,8 @@ pub fn write_line_shape(
         path: svg_path.clone(),
         source,
     })?;
-    // the PNG backend writes on `present`: draw to a temporary name (keeping `.png` for the
-    // encoder) and rename when complete
-    let tmp = crate::io::atomic::temporary_name(&png_path).with_extension("png");
-    let drawn = {
-        let root = BitMapBackend::new(&tmp, (1200, 900)).into_drawing_area();
-        draw(&root, line, title, &png_path)
-    };
-    if let Err(e) = drawn {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    std::fs::rename(&tmp, &png_path).map_err(|source| {
-        let _ = std::fs::remove_file(&tmp);
-        PlotError::Io {
-            path: png_path.clone(),
-            source,
-        }
+    crate::io::plot::write_png(&png_path, (1200, 900), |root| {
+        draw(root, line, title, &png_path)
     })?;
     Ok([
         svg_path.display().to_string(),
